@@ -1,0 +1,52 @@
+# SPDX-License-Identifier: MIT
+cmake_minimum_required(VERSION 3.25)
+project(tapdyn VERSION 0.1.0 DESCRIPTION "Dynamical analysis of multibody (granular) flows" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TAPDYN_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(TAPDYN_BUILD_BENCHMARKS "Build the benchmarks under scripts/bench" OFF)
+
+# Every dependency is a Debian 12 package (scripts/setup-deps.sh installs them).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(GSL 2.7 REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(CGAL REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+find_package(tomlplusplus 3.3 REQUIRED)
+find_package(OpenMP REQUIRED)
+if(TAPDYN_BUILD_TESTS)
+  find_package(Catch2 2.13 REQUIRED)
+  include(Catch)
+endif()
+
+# Warnings for our own code only (dependencies come in as SYSTEM includes).
+add_library(tapdyn_warnings INTERFACE)
+add_library(tapdyn::warnings ALIAS tapdyn_warnings)
+target_compile_options(tapdyn_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wold-style-cast -Wnon-virtual-dtor
+  -Woverloaded-virtual -Wdouble-promotion -Wimplicit-fallthrough)
+
+# Version and git hash for provenance headers.
+execute_process(COMMAND git rev-parse --short=12 HEAD
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+  OUTPUT_VARIABLE TAPDYN_GIT_HASH OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT TAPDYN_GIT_HASH)
+  set(TAPDYN_GIT_HASH "unknown")
+endif()
+
+add_subdirectory(lib)
+add_subdirectory(tools)
+if(TAPDYN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TAPDYN_BUILD_BENCHMARKS)
+  add_subdirectory(scripts/bench)
+endif()

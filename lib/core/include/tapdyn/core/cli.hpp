@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// Command-line plumbing shared by every subcommand: flag binding from field visitors,
+/// the exit-code convention, and the common flags.
+///
+/// Exit codes: 0 success, 1 numerical failure (or a FAIL verdict), 2 usage or input error.
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "tapdyn/core/number.hpp"
+#include "tapdyn/core/spec.hpp"
+
+namespace tapdyn::cli {
+
+inline constexpr int exit_ok = 0;
+inline constexpr int exit_failure = 1;
+inline constexpr int exit_usage = 2;
+
+/// snake_case field name → "--kebab-case" flag.
+std::string flag_name(std::string_view field);
+
+/// Binds one option field to a flag. Integers accept "1e6"-style exact values; doubles
+/// must be finite; bools become switches. The help text shows the default.
+void bind_option(CLI::App& app, std::string_view field, long long& ref, const std::string& help);
+void bind_option(CLI::App& app, std::string_view field, int& ref, const std::string& help);
+void bind_option(CLI::App& app, std::string_view field, double& ref, const std::string& help);
+void bind_option(CLI::App& app, std::string_view field, bool& ref, const std::string& help);
+
+/// Binds every field of an options struct that has `visit_fields(opts, visitor)`.
+template <class Options>
+void bind_fields(CLI::App& app, Options& opts) {
+  visit_fields(opts, [&app](std::string_view name, auto& ref, const char* help) {
+    bind_option(app, name, ref, help);
+  });
+}
+
+/// A registered subcommand: its CLI11 app and the function that runs it after parsing.
+struct Subcommand {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+/// Runs the app: parses argv, runs the selected subcommand, and maps every error to one
+/// line on stderr and an exit code (parse errors and InvalidArgument/IoError: 2;
+/// --help: 0). `argv_text` is the shell-quoted command line kept for provenance.
+int run_main(CLI::App& app, std::vector<Subcommand>& subs, int argc, char** argv);
+
+/// The command line of the current invocation, shell-quoted (set by run_main).
+const std::string& command_line();
+
+}  // namespace tapdyn::cli
+
+namespace tapdyn::cli {
+
+/// Flags every map subcommand shares: the system, its parameter overrides and initial
+/// conditions, output, picture and threads.
+struct SystemFlags {
+  std::string system;
+  std::vector<std::string> sets;  ///< raw "NAME=VALUE"
+  std::vector<std::string> ics;   ///< raw "X,Y,..."
+  std::string output = "-";
+  std::string plot;
+  int threads = 0;
+
+  /// Parsed --set values.
+  std::vector<Assignment> assignments() const;
+  /// Parsed --ic values.
+  std::vector<std::vector<double>> initial_conditions() const;
+};
+
+/// Adds --system (required), --set, --ic to `app`.
+void add_system_flags(CLI::App& app, SystemFlags& f);
+/// Adds -o/--output and --plot.
+void add_output_flags(CLI::App& app, SystemFlags& f, const std::string& what);
+/// Adds --threads.
+void add_thread_flag(CLI::App& app, SystemFlags& f);
+
+/// Fails (InvalidArgument) if --plot is given with output to stdout, checks that the
+/// outputs are writable and, with --plot, that gnuplot is there: all before computing.
+void check_outputs(const SystemFlags& f, std::initializer_list<std::string> extra_outputs = {});
+
+/// One line "tapdyn <tool>: <message>" on stderr.
+void inform(const std::string& tool, const std::string& message);
+
+}  // namespace tapdyn::cli

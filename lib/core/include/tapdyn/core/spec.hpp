@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// Parsing of the command line's small specification languages:
+/// `NAME=VALUE`, `NAME=FROM:TO:COUNT[:log]`, `X,Y,...` and `K/N`.
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace tapdyn {
+
+/// One `NAME=VALUE` assignment.
+struct Assignment {
+  std::string name;
+  double value = 0.0;
+};
+
+/// Parses "NAME=VALUE" (VALUE a finite number). `what` names the flag in messages.
+Assignment parse_assignment(std::string_view text, std::string_view what);
+
+/// Grid spacing of a parameter range.
+enum class GridScale { linear, log };
+std::string_view to_string(GridScale s);
+
+/// A one-parameter grid `NAME=FROM:TO:COUNT[:log]`: COUNT values from FROM to TO inclusive.
+/// COUNT = 1 gives the single value FROM (and requires FROM == TO or TO omitted).
+struct ParamRange {
+  std::string name;
+  double from = 0.0;
+  double to = 0.0;
+  long long count = 1;
+  GridScale scale = GridScale::linear;
+
+  /// The i-th grid value (0 <= i < count). Linear: from + i·(to − from)/(count − 1),
+  /// computed so that value(0) == from and value(count − 1) == to exactly.
+  double value(long long i) const;
+  /// "FROM:TO:COUNT[:log]" as given (shortest round-trip numbers).
+  std::string to_string() const;
+};
+
+/// Parses and validates "NAME=FROM:TO:COUNT[:log|:lin]" (or "NAME=VALUE" for one value):
+/// COUNT >= 1; FROM <= TO when COUNT > 1; FROM, TO > 0 for log grids.
+ParamRange parse_param_range(std::string_view text, std::string_view what);
+
+/// Parses "X,Y,..." into finite numbers.
+std::vector<double> parse_list(std::string_view text, std::string_view what);
+
+/// A contiguous slice of a grid: the k-th (1-based) of n.
+struct Shard {
+  long long index = 1;  ///< k, 1 <= k <= n
+  long long count = 1;  ///< n >= 1
+  /// First grid index of this slice, and one past the last, for a grid of `size` points:
+  /// [floor((k−1)·size/n), floor(k·size/n)).
+  long long begin(long long size) const;
+  long long end(long long size) const;
+  bool whole() const { return count == 1; }
+};
+
+/// Parses "K/N" with 1 <= K <= N.
+Shard parse_shard(std::string_view text, std::string_view what);
+
+}  // namespace tapdyn

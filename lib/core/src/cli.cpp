@@ -1,0 +1,156 @@
+// SPDX-License-Identifier: MIT
+#include "tapdyn/core/cli.hpp"
+
+#include <cstdio>
+#include <iostream>
+
+#include "tapdyn/core/error.hpp"
+#include "tapdyn/core/gnuplot.hpp"
+#include "tapdyn/core/table.hpp"
+
+namespace tapdyn::cli {
+
+namespace {
+std::string g_command_line;
+
+template <class T>
+std::string default_text(const T& v) {
+  if constexpr (std::is_same_v<T, double>) return format_double(v);
+  else return std::to_string(v);
+}
+}  // namespace
+
+const std::string& command_line() { return g_command_line; }
+
+std::string flag_name(std::string_view field) {
+  std::string f = "--";
+  for (char c : field) f += (c == '_') ? '-' : c;
+  return f;
+}
+
+void bind_option(CLI::App& app, std::string_view field, long long& ref, const std::string& help) {
+  const std::string flag = flag_name(field);
+  app.add_option_function<std::string>(
+         flag, [&ref, flag](const std::string& s) { ref = parse_integer(s, flag); }, help)
+      ->type_name("N")
+      ->default_str(default_text(ref));
+}
+
+void bind_option(CLI::App& app, std::string_view field, int& ref, const std::string& help) {
+  const std::string flag = flag_name(field);
+  app.add_option_function<std::string>(
+         flag,
+         [&ref, flag](const std::string& s) {
+           const long long v = parse_integer(s, flag);
+           if (v < -2147483647LL || v > 2147483647LL) {
+             throw InvalidArgument(flag + " = " + s + "; must fit in a 32-bit integer");
+           }
+           ref = static_cast<int>(v);
+         },
+         help)
+      ->type_name("N")
+      ->default_str(default_text(ref));
+}
+
+void bind_option(CLI::App& app, std::string_view field, double& ref, const std::string& help) {
+  const std::string flag = flag_name(field);
+  app.add_option_function<std::string>(
+         flag, [&ref, flag](const std::string& s) { ref = parse_double(s, flag); }, help)
+      ->type_name("X")
+      ->default_str(default_text(ref));
+}
+
+void bind_option(CLI::App& app, std::string_view field, bool& ref, const std::string& help) {
+  app.add_flag(flag_name(field), ref, help);
+}
+
+int run_main(CLI::App& app, std::vector<Subcommand>& subs, int argc, char** argv) {
+  g_command_line = shell_join(argc, argv);
+  const std::string prog = "tapdyn";
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::string msg = e.what();
+    std::cerr << prog << ": error: " << msg << " (see 'tapdyn --help')\n";
+    return exit_usage;
+  } catch (const Error& e) {
+    std::cerr << prog << ": error: " << e.what() << "\n";
+    return exit_usage;
+  }
+  for (auto& s : subs) {
+    if (!s.app->parsed()) continue;
+    const std::string name = prog + " " + s.app->get_name();
+    try {
+      return s.run();
+    } catch (const InvalidArgument& e) {
+      std::cerr << name << ": error: " << e.what() << "\n";
+      return exit_usage;
+    } catch (const IoError& e) {
+      std::cerr << name << ": error: " << e.what() << "\n";
+      return exit_usage;
+    } catch (const Error& e) {
+      std::cerr << name << ": error: " << e.what() << "\n";
+      return exit_failure;
+    }
+  }
+  std::cerr << prog << ": error: no subcommand given (see 'tapdyn --help')\n";
+  return exit_usage;
+}
+
+}  // namespace tapdyn::cli
+
+namespace tapdyn::cli {
+
+std::vector<Assignment> SystemFlags::assignments() const {
+  std::vector<Assignment> out;
+  for (const auto& s : sets) out.push_back(parse_assignment(s, "--set"));
+  return out;
+}
+
+std::vector<std::vector<double>> SystemFlags::initial_conditions() const {
+  std::vector<std::vector<double>> out;
+  for (const auto& s : ics) out.push_back(parse_list(s, "--ic"));
+  return out;
+}
+
+void add_system_flags(CLI::App& app, SystemFlags& f) {
+  app.add_option("--system", f.system, "system name (see 'tapdyn systems')")->required();
+  app.add_option("--set", f.sets, "NAME=VALUE: set a parameter (repeatable)")->type_name("NAME=VALUE");
+  app.add_option("--ic", f.ics, "initial condition X,Y,... (repeatable; default: the system's)")
+      ->type_name("X,Y");
+}
+
+void add_output_flags(CLI::App& app, SystemFlags& f, const std::string& what) {
+  app.add_option("-o,--output", f.output, what + " ('-' for stdout)")->default_str("-")->type_name("FILE");
+  app.add_option("--plot", f.plot, "also draw a PNG picture (gnuplot, pngcairo)")->type_name("FILE.png");
+}
+
+void add_thread_flag(CLI::App& app, SystemFlags& f) {
+  app.add_option("--threads", f.threads, "OpenMP threads (0: all cores); results do not depend on it")
+      ->default_str("0")->type_name("N");
+}
+
+void check_outputs(const SystemFlags& f, std::initializer_list<std::string> extra_outputs) {
+  if (!f.plot.empty() && f.output == "-") {
+    throw InvalidArgument("--plot needs -o FILE: the picture is drawn from the data file");
+  }
+  check_writable(f.output, "output file");
+  for (const auto& e : extra_outputs)
+    if (!e.empty()) check_writable(e, "output file");
+  if (!f.plot.empty()) {
+    check_writable(f.plot, "plot file");
+    require_gnuplot();
+  }
+}
+
+void inform(const std::string& tool, const std::string& message) {
+  std::cerr << "tapdyn " << tool << ": " << message << "\n";
+}
+
+}  // namespace tapdyn::cli

@@ -1,0 +1,185 @@
+// SPDX-License-Identifier: MIT
+#include "tapdyn/core/table.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "tapdyn/core/error.hpp"
+#include "tapdyn/core/number.hpp"
+#include "tapdyn/core/version.hpp"
+
+namespace tapdyn {
+
+void Provenance::add(std::string key, std::string value) {
+  entries.emplace_back(std::move(key), std::move(value));
+}
+void Provenance::add(std::string key, double value) { add(std::move(key), format_double(value)); }
+void Provenance::add(std::string key, long long value) { add(std::move(key), std::to_string(value)); }
+void Provenance::note(std::string line) { notes.push_back(std::move(line)); }
+
+std::string Provenance::render() const {
+  std::string s = "# tapdyn " + std::string(version) + " (git " + git_hash + ") " + tool + "\n";
+  s += "# command: " + command_line + "\n";
+  for (const auto& [k, v] : entries) s += "# " + k + " = " + v + "\n";
+  for (const auto& n : notes) s += "# " + n + "\n";
+  return s;
+}
+
+namespace {
+bool needs_quotes(std::string_view a) {
+  if (a.empty()) return true;
+  for (char c : a) {
+    const bool safe = std::isalnum(static_cast<unsigned char>(c)) || std::strchr("-_=:,./+@%^", c);
+    if (!safe) return true;
+  }
+  return false;
+}
+std::string quote(std::string_view a) {
+  if (!needs_quotes(a)) return std::string(a);
+  std::string q = "'";
+  for (char c : a) {
+    if (c == '\'') q += "'\\''";
+    else q += c;
+  }
+  return q + "'";
+}
+}  // namespace
+
+std::string shell_join(const std::vector<std::string>& args) {
+  std::string s;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (i) s += ' ';
+    s += quote(args[i]);
+  }
+  return s;
+}
+
+std::string shell_join(int argc, const char* const* argv) {
+  std::vector<std::string> args(argv, argv + argc);
+  if (!args.empty()) args[0] = std::filesystem::path(args[0]).filename().string();
+  return shell_join(args);
+}
+
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+  if (is_stdout()) {
+    file_ = stdout;
+    return;
+  }
+  if (path_.empty()) throw IoError("output path is empty; give a file name or '-' for stdout");
+  tmp_ = path_ + ".tmp." + std::to_string(::getpid());
+  file_ = std::fopen(tmp_.c_str(), "wb");
+  if (!file_) {
+    throw IoError("cannot write output file '" + path_ + "': " + std::strerror(errno));
+  }
+}
+
+AtomicFile::~AtomicFile() {
+  if (!done_) discard();
+}
+
+void AtomicFile::write(std::string_view bytes) {
+  TAPDYN_ASSERT(file_ != nullptr && !done_);
+  if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) {
+    const std::string reason = std::strerror(errno);
+    discard();
+    throw IoError("write to '" + path_ + "' failed: " + reason);
+  }
+}
+
+void AtomicFile::commit() {
+  if (done_) return;
+  done_ = true;
+  if (is_stdout()) {
+    std::fflush(stdout);
+    return;
+  }
+  const bool ok = std::fflush(file_) == 0 && ::fsync(::fileno(file_)) == 0;
+  const int close_rc = std::fclose(file_);
+  file_ = nullptr;
+  if (!ok || close_rc != 0 || std::rename(tmp_.c_str(), path_.c_str()) != 0) {
+    const std::string reason = std::strerror(errno);
+    std::remove(tmp_.c_str());
+    throw IoError("cannot finish output file '" + path_ + "': " + reason);
+  }
+}
+
+void AtomicFile::discard() {
+  done_ = true;
+  if (is_stdout() || !file_) return;
+  std::fclose(file_);
+  file_ = nullptr;
+  std::remove(tmp_.c_str());
+}
+
+void check_writable(const std::string& path, std::string_view what) {
+  if (path == "-") return;
+  namespace fs = std::filesystem;
+  const fs::path p(path);
+  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (path.empty() || p.filename().empty()) {
+    throw IoError(std::string(what) + " '" + path + "': not a file name");
+  }
+  if (!fs::is_directory(dir, ec)) {
+    throw IoError(std::string(what) + " '" + path + "': directory '" + dir.string() + "' does not exist");
+  }
+  if (fs::is_directory(p, ec)) {
+    throw IoError(std::string(what) + " '" + path + "' is a directory; give a file name");
+  }
+  if (::access(dir.c_str(), W_OK) != 0) {
+    throw IoError(std::string(what) + " '" + path + "': directory '" + dir.string() + "' is not writable");
+  }
+}
+
+std::string table_header(const Provenance& p, const std::vector<std::string>& columns) {
+  std::string s = p.render();
+  s += "#";
+  for (const auto& c : columns) s += " " + c;
+  s += "\n";
+  return s;
+}
+
+TableText read_table_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError("cannot read '" + path + "': " + std::strerror(errno));
+  TableText t;
+  std::string line;
+  std::ostringstream body;
+  bool in_header = true;
+  while (std::getline(in, line)) {
+    if (in_header && line.rfind("#", 0) == 0) {
+      t.header.push_back(line.size() >= 2 ? line.substr(2) : std::string());
+      continue;
+    }
+    in_header = false;
+    body << line << '\n';
+  }
+  if (t.header.empty()) throw InvalidArgument("'" + path + "' has no '#' header; not a tapdyn data file");
+  std::istringstream names(t.header.back());
+  for (std::string n; names >> n;) t.columns.push_back(n);
+  t.header.pop_back();
+  t.body = body.str();
+  return t;
+}
+
+std::vector<std::vector<double>> read_table_rows(const std::string& path) {
+  const TableText t = read_table_text(path);
+  std::vector<std::vector<double>> rows;
+  std::istringstream in(t.body);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    std::vector<double> row;
+    for (std::string tok; ls >> tok;) row.push_back(parse_double(tok, "data value in '" + path + "'"));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+}  // namespace tapdyn

@@ -1,0 +1,10 @@
+# SPDX-License-Identifier: MIT
+add_library(tapdyn_pipeline
+  src/sweep.cpp
+  src/plots.cpp
+  src/runs.cpp)
+add_library(tapdyn::pipeline ALIAS tapdyn_pipeline)
+target_include_directories(tapdyn_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(tapdyn_pipeline
+  PUBLIC tapdyn::analysis tapdyn::maps tapdyn::core
+  PRIVATE OpenMP::OpenMP_CXX tapdyn::warnings)

@@ -1,0 +1,27 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// gnuplot pictures for the subcommands' data files.
+#include <string>
+#include <vector>
+
+namespace tapdyn::pipeline {
+
+/// Orbit diagram (column `var` against column 1) from a sweep points file; with
+/// `lambda_column` > 0 a second panel shows the leading exponent with its zero line.
+void plot_orbit_diagram(const std::string& data, const std::string& png, const std::string& title,
+                        const std::string& param_label, const std::string& var_label, int var_column,
+                        int lambda_column);
+
+/// Phase portrait (x against y columns) of an orbit file, one colour per initial condition.
+void plot_phase_portrait(const std::string& data, const std::string& png, const std::string& title,
+                         const std::string& x_label, const std::string& y_label, int x_column,
+                         int y_column, int ic_column);
+
+/// Heat maps of the leading exponent and of the period from a scan2d file.
+void plot_scan2d(const std::string& data, const std::string& png, const std::string& title,
+                 const std::string& p1, const std::string& p2, double cell1, double cell2, double lambda_abs_max);
+
+/// Running Lyapunov estimates after each block: rows (iterations, λ_1..λ_k).
+void plot_lyapunov_convergence(const std::string& data, const std::string& png, const std::string& title, int k);
+
+}  // namespace tapdyn::pipeline

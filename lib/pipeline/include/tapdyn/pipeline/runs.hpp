@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// Single runs on catalogue maps (by name): orbits and Lyapunov spectra from a list of
+/// initial conditions, with the provenance of each.
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "tapdyn/analysis/lyapunov.hpp"
+#include "tapdyn/analysis/orbit.hpp"
+#include "tapdyn/core/spec.hpp"
+#include "tapdyn/core/table.hpp"
+
+namespace tapdyn::pipeline {
+
+/// A catalogue map, its overrides and initial conditions (default IC if `ics` is empty).
+struct RunSpec {
+  std::string system;
+  std::vector<Assignment> sets;
+  std::vector<std::vector<double>> ics;
+};
+/// Checks system, parameters and IC dimensions; throws InvalidArgument.
+void validate(const RunSpec& s);
+/// The ICs actually used (the default one if none were given).
+std::vector<std::vector<double>> effective_ics(const RunSpec& s);
+/// Adds system, parameters and ICs to a provenance block.
+void describe(const RunSpec& s, Provenance& p);
+
+/// Lyapunov spectrum from each initial condition.
+std::vector<analysis::LyapunovResult> lyapunov_runs(const RunSpec& s, const analysis::LyapunovOptions& o);
+
+/// An orbit from one IC with dynamic-size points (for writing).
+struct OrbitRun {
+  Status status = Status::not_run;
+  std::string message;
+  std::vector<Eigen::VectorXd> points;
+  int period = 0;
+};
+std::vector<OrbitRun> orbit_runs(const RunSpec& s, const analysis::OrbitOptions& o);
+
+}  // namespace tapdyn::pipeline

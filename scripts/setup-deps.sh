@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# Install the Debian 12 packages tapdyn needs, and only those that are missing.
+# Idempotent: when everything is present it only runs dpkg-query (well under a second).
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config git
+  libeigen3-dev      # Eigen 3.4: small fixed-size linear algebra, QR
+  libgsl-dev         # GSL 2.7: root bracketing (bouncing-ball impacts), minimisers
+  libboost-dev       # Boost 1.74 headers incl. Odeint
+  libcgal-dev        # CGAL 5.5: kd-tree range counting (dimensions)
+  catch2             # Catch2 2.13 (v2) test framework
+  libcli11-dev       # CLI11: command line
+  libtomlplusplus-dev # toml++: case files
+  gnuplot-nox        # --plot pictures (pngcairo terminal)
+  libbenchmark-dev   # Google Benchmark (benchmarks only)
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "setup-deps: installing ${missing[*]}"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+echo "setup-deps: done"

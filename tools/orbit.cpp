@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: MIT
+// tapdyn orbit: iterate a map and write the trajectory.
+#include <memory>
+
+#include "subcommands.hpp"
+#include "tapdyn/core/number.hpp"
+#include "tapdyn/maps/catalogue.hpp"
+#include "tapdyn/pipeline/plots.hpp"
+#include "tapdyn/pipeline/runs.hpp"
+
+namespace tapdyn::tools {
+
+cli::Subcommand add_orbit(CLI::App& app) {
+  struct Flags {
+    cli::SystemFlags sys;
+    analysis::OrbitOptions opt{.transient = 0, .record = 1000};
+  };
+  auto f = std::make_shared<Flags>();
+  auto* sub = app.add_subcommand("orbit", "iterate a map from initial conditions and write the orbit");
+  sub->footer("Example: tapdyn orbit --system henon --transient 100 --record 10000 -o henon.dat --plot henon.png\n"
+              "Columns: ic, n (iteration count), the state variables. Exit 1 if an orbit escapes.");
+  cli::add_system_flags(*sub, f->sys);
+  cli::bind_fields(*sub, f->opt);
+  cli::add_output_flags(*sub, f->sys, "orbit file");
+  return {sub, [f]() {
+            pipeline::RunSpec spec{f->sys.system, f->sys.assignments(), f->sys.initial_conditions()};
+            pipeline::validate(spec);
+            analysis::validate(f->opt);
+            cli::check_outputs(f->sys);
+            const auto& entry = maps::find_map(spec.system);
+            AtomicFile out(f->sys.output);
+            const auto runs = pipeline::orbit_runs(spec, f->opt);
+            Provenance prov{"orbit", cli::command_line(), {}, {}};
+            pipeline::describe(spec, prov);
+            visit_fields(f->opt, [&](std::string_view n, auto& v, const char*) {
+              if constexpr (std::is_same_v<std::decay_t<decltype(v)>, double>) prov.add(std::string(n), v);
+              else prov.add(std::string(n), static_cast<long long>(v));
+            });
+            bool failed = false;
+            for (std::size_t i = 0; i < runs.size(); ++i) {
+              prov.add("status " + std::to_string(i), std::string(to_string(runs[i].status)) +
+                                                          (runs[i].message.empty() ? "" : ": " + runs[i].message));
+              prov.add("period " + std::to_string(i), static_cast<long long>(runs[i].period));
+              failed = failed || runs[i].status != Status::ok;
+            }
+            std::vector<std::string> cols{"ic", "n"};
+            cols.insert(cols.end(), entry.variables.begin(), entry.variables.end());
+            out.write(table_header(prov, cols));
+            std::string rows;
+            for (std::size_t i = 0; i < runs.size(); ++i) {
+              long long n = f->opt.transient;
+              for (const auto& x : runs[i].points) {
+                rows += std::to_string(i) + " " + std::to_string(++n);
+                for (int j = 0; j < x.size(); ++j) {
+                  rows += ' ';
+                  append_double(rows, x(j));
+                }
+                rows += '\n';
+              }
+              if (runs[i].status != Status::ok) cli::inform("orbit", "ic " + std::to_string(i) + ": " + runs[i].message);
+            }
+            out.write(rows);
+            out.commit();
+            if (f->sys.output != "-") cli::inform("orbit", "wrote " + f->sys.output);
+            if (!f->sys.plot.empty() && entry.variables.size() >= 2) {
+              pipeline::plot_phase_portrait(f->sys.output, f->sys.plot, entry.name + " orbit", entry.variables[0],
+                                            entry.variables[1], 3, 4, 1);
+              cli::inform("orbit", "wrote " + f->sys.plot);
+            } else if (!f->sys.plot.empty()) {
+              pipeline::plot_phase_portrait(f->sys.output, f->sys.plot, entry.name + " orbit", "n", entry.variables[0],
+                                            2, 3, 1);
+              cli::inform("orbit", "wrote " + f->sys.plot);
+            }
+            return failed ? cli::exit_failure : cli::exit_ok;
+          }};
+}
+
+}  // namespace tapdyn::tools

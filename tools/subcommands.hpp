@@ -1,0 +1,13 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The explicit list of subcommands; each is defined in tools/<name>.cpp.
+#include "tapdyn/core/cli.hpp"
+
+namespace tapdyn::tools {
+cli::Subcommand add_systems(CLI::App& app);
+cli::Subcommand add_orbit(CLI::App& app);
+cli::Subcommand add_sweep(CLI::App& app);
+cli::Subcommand add_lyapunov(CLI::App& app);
+cli::Subcommand add_scan2d(CLI::App& app);
+cli::Subcommand add_merge(CLI::App& app);
+}  // namespace tapdyn::tools

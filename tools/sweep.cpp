@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: MIT
+// tapdyn sweep: orbit diagram of a map over one parameter.
+#include <memory>
+
+#include "subcommands.hpp"
+#include "tapdyn/core/error.hpp"
+#include "tapdyn/maps/catalogue.hpp"
+#include "tapdyn/pipeline/plots.hpp"
+#include "tapdyn/pipeline/sweep.hpp"
+
+namespace tapdyn::tools {
+
+namespace {
+struct SweepFlags {
+  cli::SystemFlags sys;
+  pipeline::SweepConfig config;
+  std::string param, shard = "1/1", orbits, plot_var;
+  long long seed = 1;
+};
+}  // namespace
+
+cli::Subcommand add_sweep(CLI::App& app) {
+  auto f = std::make_shared<SweepFlags>();
+  auto* sub = app.add_subcommand("sweep", "orbit diagram: recorded points of each orbit over a parameter grid");
+  sub->footer(
+      "Example: tapdyn sweep --system com-map --param gamma=0:20:2000 --lyapunov -o sweep.dat --plot sweep.png\n"
+      "Rows: one per recorded point of each orbit whose status is ok; --orbits lists every orbit's status.");
+  cli::add_system_flags(*sub, f->sys);
+  sub->add_option("--param", f->param, "swept parameter and grid NAME=FROM:TO:COUNT[:log]")
+      ->required()->type_name("NAME=FROM:TO:COUNT");
+  cli::bind_fields(*sub, f->config.orbit);
+  cli::bind_option(*sub, "random_ics", f->config.random_ics, "extra random initial conditions per value (catalogue box)");
+  cli::bind_option(*sub, "seed", f->seed, "seed of the random initial conditions");
+  sub->add_flag("--lyapunov", f->config.lyapunov, "add the largest Lyapunov exponent and its standard error");
+  cli::bind_option(*sub, "lyapunov_iterations", f->config.lyap.iterations, "iterations of the exponent, from the orbit's end");
+  cli::bind_option(*sub, "lyapunov_transient", f->config.lyap.transient, "tangent-vector alignment before averaging");
+  cli::bind_option(*sub, "exponents", f->config.lyap.exponents, "number of exponents with --lyapunov (0: all)");
+  sub->add_flag("--warm-start", f->config.warm_start,
+                "start each value from the previous value's final state (hysteresis)");
+  sub->add_flag("--descending", f->config.descending, "visit the grid from TO down to FROM");
+  sub->add_option("--shard", f->shard, "compute only slice K of N (job arrays; join with 'tapdyn merge')")
+      ->type_name("K/N")->default_str("1/1");
+  sub->add_option("--orbits", f->orbits, "also write the per-orbit table (status, period, iterations)")
+      ->type_name("FILE");
+  sub->add_option("--plot-var", f->plot_var, "variable drawn by --plot (default: the system's usual one)");
+  cli::add_output_flags(*sub, f->sys, "points file");
+  cli::add_thread_flag(*sub, f->sys);
+  return {sub, [f]() {
+            pipeline::SweepConfig& c = f->config;
+            c.system = f->sys.system;
+            c.sets = f->sys.assignments();
+            c.ics = f->sys.initial_conditions();
+            c.param = parse_param_range(f->param, "--param");
+            c.shard = parse_shard(f->shard, "--shard");
+            c.threads = f->sys.threads;
+            if (f->seed < 0) throw InvalidArgument("--seed = " + std::to_string(f->seed) + "; must be >= 0");
+            c.seed = static_cast<unsigned long long>(f->seed);
+            pipeline::validate(c);
+            const auto& entry = maps::find_map(c.system);
+            int var = entry.plot_variable;
+            if (!f->plot_var.empty()) {
+              var = -1;
+              for (std::size_t i = 0; i < entry.variables.size(); ++i)
+                if (entry.variables[i] == f->plot_var) var = static_cast<int>(i);
+              if (var < 0) throw InvalidArgument("--plot-var '" + f->plot_var + "' is not a variable of " + entry.name);
+            }
+            cli::check_outputs(f->sys, {f->orbits});
+            AtomicFile out(f->sys.output);
+            std::unique_ptr<AtomicFile> orbits;
+            if (!f->orbits.empty()) orbits = std::make_unique<AtomicFile>(f->orbits);
+            Provenance prov{"sweep", cli::command_line(), {}, {}};
+            const auto summary = pipeline::run_sweep(c, prov, out, orbits.get(), true);
+            out.commit();
+            if (orbits) orbits->commit();
+            std::string msg = std::to_string(summary.orbits) + " orbits: " + std::to_string(summary.ok) + " ok, " +
+                              std::to_string(summary.escaped) + " escaped, " + std::to_string(summary.non_finite) +
+                              " non-finite";
+            if (!summary.first_failure.empty()) msg += " (first: " + summary.first_failure + ")";
+            cli::inform("sweep", msg);
+            if (!f->sys.output.empty() && f->sys.output != "-") cli::inform("sweep", "wrote " + f->sys.output);
+            if (!f->sys.plot.empty()) {
+              const int d = static_cast<int>(entry.variables.size());
+              pipeline::plot_orbit_diagram(f->sys.output, f->sys.plot,
+                                           entry.name + " orbit diagram", c.param.name,
+                                           entry.variables[static_cast<std::size_t>(var)], 4 + var,
+                                           c.lyapunov ? d + 5 : 0);
+              cli::inform("sweep", "wrote " + f->sys.plot);
+            }
+            return cli::exit_ok;
+          }};
+}
+
+}  // namespace tapdyn::tools
