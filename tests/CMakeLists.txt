@@ -1,1 +1,40 @@
-# tests added below
+# SPDX-License-Identifier: MIT
+# One test executable per module; each Catch2 tag ([unit], [conformance], [physics],
+# hidden [.slow]) is registered as its own CTest label, with disjoint tags so no case runs twice.
+add_library(tapdyn_test_main OBJECT support/main.cpp)
+target_link_libraries(tapdyn_test_main PUBLIC Catch2::Catch2 GSL::gsl)
+target_include_directories(tapdyn_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+function(tapdyn_add_tests module)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  set(target tapdyn_${module}_tests)
+  add_executable(${target} ${ARG_SOURCES})
+  target_link_libraries(${target} PRIVATE tapdyn_test_main ${ARG_LIBS} tapdyn::warnings)
+  foreach(tier unit conformance physics)
+    catch_discover_tests(${target} TEST_SPEC "[${tier}]" TEST_PREFIX "${module}.${tier}."
+      PROPERTIES LABELS ${tier})
+  endforeach()
+  catch_discover_tests(${target} TEST_SPEC "[slow]" TEST_PREFIX "${module}.slow."
+    PROPERTIES LABELS slow)
+endfunction()
+
+tapdyn_add_tests(core
+  SOURCES core/number_test.cpp core/spec_test.cpp core/table_test.cpp core/wrap_test.cpp
+  LIBS tapdyn::core)
+tapdyn_add_tests(maps
+  SOURCES maps/conformance_test.cpp maps/catalogue_test.cpp maps/com_map_test.cpp
+          maps/bouncing_ball_test.cpp maps/maps_test.cpp
+  LIBS tapdyn::maps GSL::gsl)
+tapdyn_add_tests(analysis
+  SOURCES analysis/lyapunov_test.cpp analysis/orbit_test.cpp
+  LIBS tapdyn::analysis tapdyn::maps)
+tapdyn_add_tests(pipeline
+  SOURCES pipeline/sweep_test.cpp pipeline/scan2d_test.cpp pipeline/merge_test.cpp
+  LIBS tapdyn::pipeline)
+tapdyn_add_tests(tools
+  SOURCES tools/cli_test.cpp tools/golden_test.cpp
+  LIBS tapdyn::core)
+target_compile_definitions(tapdyn_tools_tests PRIVATE
+  TAPDYN_EXE="$<TARGET_FILE:tapdyn>"
+  TAPDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(tapdyn_tools_tests tapdyn)

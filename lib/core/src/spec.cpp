@@ -2,6 +2,8 @@
 #include "tapdyn/core/spec.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/number.hpp"
@@ -42,9 +44,21 @@ std::string_view to_string(GridScale s) { return s == GridScale::log ? "log" : "
 double ParamRange::value(long long i) const {
   if (count == 1) return from;
   if (i == count - 1) return to;
-  const double t = static_cast<double>(i) / static_cast<double>(count - 1);
-  if (scale == GridScale::log) return from * std::pow(to / from, t);
-  return from + t * (to - from);
+  const double n = static_cast<double>(count - 1), k = static_cast<double>(i);
+  if (scale == GridScale::log) return from * std::pow(to / from, k / n);
+  // Weighted form (symmetric in the ends), then snapped to the shortest decimal within
+  // 2 ulp: decimal grids come out as typed (2.82:3.52:8 gives 3.22, not the
+  // 3.2199999999999998 of plain double arithmetic). The shift is <= 2 ulp, far below
+  // any grid spacing, so the grid stays strictly monotone.
+  const double v = (from * (n - k) + to * k) / n;
+  const double tol = 2 * (std::nextafter(std::abs(v), INFINITY) - std::abs(v));
+  char buf[40];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    const double y = std::strtod(buf, nullptr);
+    if (std::abs(y - v) <= tol) return y;
+  }
+  return v;
 }
 
 std::string ParamRange::to_string() const {

@@ -30,8 +30,9 @@ struct ParamRange {
   long long count = 1;
   GridScale scale = GridScale::linear;
 
-  /// The i-th grid value (0 <= i < count). Linear: from + i·(to − from)/(count − 1),
-  /// computed so that value(0) == from and value(count − 1) == to exactly.
+  /// The i-th grid value (0 <= i < count). Linear: (from·(n − i) + to·i)/n with n = count − 1,
+  /// snapped to the shortest decimal within 2 ulp (so 2.82:3.52:8 gives 3.22 exactly as
+  /// typed); log: from·(to/from)^(i/n). value(0) == from and value(count − 1) == to exactly.
   double value(long long i) const;
   /// "FROM:TO:COUNT[:log]" as given (shortest round-trip numbers).
   std::string to_string() const;

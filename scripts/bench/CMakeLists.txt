@@ -1,0 +1,15 @@
+# SPDX-License-Identifier: MIT
+# Benchmarks (TAPDYN_BUILD_BENCHMARKS=ON; `cmake --preset bench`). Driven by scripts/bench.sh.
+
+# The hand-written com-map sweep that `tapdyn sweep` is timed against. It uses no tapdyn
+# code (std::to_chars directly), so it stays an independent baseline; it gets the same
+# compile flags as tapdyn (same build type, no -march, GCC's default -ffp-contract).
+add_executable(com_map_baseline com_map_baseline.cpp)
+target_compile_features(com_map_baseline PRIVATE cxx_std_20)
+target_link_libraries(com_map_baseline PRIVATE tapdyn::warnings)
+
+# Google Benchmark micro-benchmarks: one map step, one orbit, one Lyapunov step.
+find_package(benchmark 1.7 REQUIRED)
+add_executable(tapdyn_micro_bench micro_bench.cpp)
+target_link_libraries(tapdyn_micro_bench PRIVATE tapdyn::analysis tapdyn::maps benchmark::benchmark_main
+                                                 tapdyn::warnings)

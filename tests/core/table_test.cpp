@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: MIT
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "support/catch.hpp"
+#include "tapdyn/core/error.hpp"
+#include "tapdyn/core/table.hpp"
+
+using namespace tapdyn;
+namespace fs = std::filesystem;
+
+namespace {
+fs::path temp_dir() {
+  fs::path d = fs::temp_directory_path() / ("tapdyn_table_test_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+}  // namespace
+
+TEST_CASE("AtomicFile shows the file only after commit", "[unit]") {
+  const fs::path d = temp_dir();
+  const std::string path = (d / "out.dat").string();
+  {
+    AtomicFile f(path);
+    f.write("# header\n1 2\n");
+    CHECK_FALSE(fs::exists(path));
+    f.commit();
+  }
+  CHECK(fs::exists(path));
+  const std::string path2 = (d / "never.dat").string();
+  {
+    AtomicFile f(path2);
+    f.write("partial");
+  }  // destroyed without commit, as on an exception
+  CHECK_FALSE(fs::exists(path2));
+  for (const auto& e : fs::directory_iterator(d)) CHECK(e.path().filename().string().find(".tmp.") == std::string::npos);
+  CHECK_THROWS_AS(AtomicFile("/nonexistent-dir/x.dat"), IoError);
+  CHECK_THROWS_WITH(check_writable("/nonexistent-dir/x.dat", "output file"), Catch::Contains("does not exist"));
+  CHECK_THROWS_AS(check_writable(d.string(), "output file"), IoError);
+  fs::remove_all(d);
+}
+
+TEST_CASE("table header round-trips through read_table_text", "[unit]") {
+  const fs::path d = temp_dir();
+  const std::string path = (d / "t.dat").string();
+  Provenance p{"sweep", "tapdyn sweep --system henon", {}, {}};
+  p.add("system", std::string("henon"));
+  p.add("a", 1.4);
+  p.note("status codes: 0 ok");
+  {
+    AtomicFile f(path);
+    f.write(table_header(p, {"a", "x", "y"}));
+    f.write("1.4 0.5 -0.25\n");
+    f.commit();
+  }
+  const TableText t = read_table_text(path);
+  CHECK(t.columns == std::vector<std::string>{"a", "x", "y"});
+  CHECK(t.header.at(1) == "command: tapdyn sweep --system henon");
+  CHECK(t.header.at(3) == "a = 1.4");
+  const auto rows = read_table_rows(path);
+  REQUIRE(rows.size() == 1);
+  CHECK(rows[0] == std::vector<double>{1.4, 0.5, -0.25});
+  fs::remove_all(d);
+}
+
+TEST_CASE("shell_join quotes only where needed", "[unit]") {
+  CHECK(shell_join(std::vector<std::string>{"tapdyn", "sweep", "--param", "gamma=0:1:10"}) ==
+        "tapdyn sweep --param gamma=0:1:10");
+  CHECK(shell_join(std::vector<std::string>{"a b", "it's"}) == "'a b' 'it'\\''s'");
+}

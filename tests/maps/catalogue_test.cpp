@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: MIT
+#include "support/catch.hpp"
+#include "tapdyn/core/error.hpp"
+#include "tapdyn/maps/catalogue.hpp"
+
+using namespace tapdyn;
+using namespace tapdyn::maps;
+
+TEST_CASE("every catalogue entry is complete and builds with its defaults", "[unit]") {
+  REQUIRE(map_catalogue().size() == std::variant_size_v<AnyMap>);
+  for (const auto& e : map_catalogue()) {
+    CAPTURE(e.name);
+    CHECK_FALSE(e.description.empty());
+    CHECK_FALSE(e.source.empty());
+    CHECK(e.default_ic.size() == e.variables.size());
+    CHECK(e.ic_low.size() == e.variables.size());
+    CHECK(e.ic_high.size() == e.variables.size());
+    CHECK(e.plot_variable < static_cast<int>(e.variables.size()));
+    const AnyMap m = make_map(e.name);
+    CHECK(&info(m) == &e);
+    CHECK(dimension(m) == static_cast<int>(e.variables.size()));
+    const auto ps = parameters(m);
+    REQUIRE(ps.size() == e.parameters.size());
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      CHECK(ps[i].name == e.parameters[i].name);
+      CHECK(ps[i].value == e.parameters[i].default_value);
+      CHECK(e.parameters[i].allows(ps[i].value));
+    }
+  }
+}
+
+TEST_CASE("catalogue rejects unknown names and out-of-range values", "[unit]") {
+  CHECK_THROWS_WITH(make_map("henon2"), Catch::Contains("unknown system 'henon2'") && Catch::Contains("henon"));
+  const std::vector<Assignment> bad_name{{"delta", 1.0}};
+  CHECK_THROWS_WITH(make_map("henon", bad_name), Catch::Contains("unknown parameter 'delta'") && Catch::Contains("a, b"));
+  const std::vector<Assignment> rho{{"rho", 1.5}};
+  CHECK_THROWS_WITH(make_map("com-map", rho), Catch::Contains("rho = 1.5") && Catch::Contains("(0, 1]"));
+  const std::vector<Assignment> rho0{{"rho", 0.0}};
+  CHECK_THROWS_AS(make_map("com-map", rho0), InvalidArgument);
+  const std::vector<Assignment> r{{"r", 4.5}};
+  CHECK_THROWS_AS(make_map("logistic", r), InvalidArgument);
+  const std::vector<Assignment> e{{"e", 1.0}};
+  CHECK_NOTHROW(make_map("bouncing-ball", e));  // e = 1 (elastic) is allowed
+}
+
+TEST_CASE("com-map converts physical parameters", "[unit]") {
+  // Paper's Fig. 2/6 taps: a = d = 0.2 cm, e = 0.9, tap of 0.05 s (ω = π/0.05) every 0.1 s, N = 20.
+  const std::vector<Assignment> phys{{"a", 0.002}, {"e", 0.9}, {"N", 20}};
+  const auto m = std::get<ComMap>(make_map("com-map", phys));
+  const double omega = std::numbers::pi / 0.05;
+  CHECK(m.rho == 0.9);
+  CHECK(m.period == Approx(2 * std::numbers::pi).epsilon(1e-15));  // P = ωT = (π/0.05)·0.1
+  CHECK(m.gamma == Approx(2 * omega * omega * 0.002 * 1.9 / (9.81 / 20)).epsilon(1e-15));
+  const std::vector<Assignment> mixed{{"a", 0.002}, {"gamma", 3.0}};
+  CHECK_THROWS_WITH(make_map("com-map", mixed), Catch::Contains("cannot be combined"));
+  const std::vector<Assignment> bad_n{{"N", 0}};
+  CHECK_THROWS_AS(make_map("com-map", bad_n), InvalidArgument);
+}

@@ -1,0 +1,128 @@
+// SPDX-License-Identifier: MIT
+// The command line as a user meets it: help, exit codes, one-line errors, no stray files.
+#include <filesystem>
+
+#include "pipeline/support.hpp"
+#include "support/catch.hpp"
+#include "tools/run.hpp"
+#include "tapdyn/core/table.hpp"
+
+using tapdyn::testing::run_tapdyn;
+using tapdyn::testing::TempDir;
+namespace fs = std::filesystem;
+
+TEST_CASE("every subcommand has --help, exiting 0", "[unit]") {
+  CHECK(run_tapdyn("--help").status == 0);
+  for (const char* sub : {"systems", "orbit", "sweep", "lyapunov", "scan2d", "merge"}) {
+    CAPTURE(sub);
+    const auto r = run_tapdyn(std::string(sub) + " --help");
+    CHECK(r.status == 0);
+    CHECK(r.out.find("--") != std::string::npos);
+  }
+  const auto s = run_tapdyn("sweep --help");
+  CHECK(s.out.find("--transient") != std::string::npos);
+  CHECK(s.out.find("Example") != std::string::npos);
+}
+
+TEST_CASE("bad input: one line on stderr, exit 2, no output file", "[unit]") {
+  TempDir d("cli_bad");
+  const std::string out = d.file("out.dat");
+  const std::string o = " -o '" + out + "'";
+  struct Case {
+    const char* args;
+    const char* says;
+  };
+  const Case cases[] = {
+      {"sweep --system com-map --param gamma=0:1:10 --bogus", "bogus"},
+      {"sweep --system nosuch --param gamma=0:1:10", "unknown system 'nosuch'"},
+      {"sweep --system com-map --param gamma=0:1:10 --set zeta=1", "unknown parameter 'zeta'"},
+      {"sweep --system com-map --param gamma=0:1:10 --set rho=1.5", "rho = 1.5"},
+      {"sweep --system com-map --param gamma=0:1:10 --set rho=0", "rho = 0"},
+      {"sweep --system com-map --param gamma=0:1:10 --record 0", "record = 0"},
+      {"sweep --system com-map --param gamma=0:1:0", "COUNT = 0"},
+      {"sweep --system com-map --param gamma=5:1:10", "FROM must be <= TO"},
+      {"sweep --system com-map --param gamma=0:1:10 --set rho=nan", "finite"},
+      {"sweep --system com-map --param gamma=0:inf:10", "finite"},
+      {"sweep --system com-map --param gamma=0:1:10 --transient -5", "transient = -5"},
+      {"sweep --system com-map --param gamma=0:1:10 --ic 1,2,3", "needs 2"},
+      {"sweep --system com-map --param gamma=0:1:10 --threads -1", "threads"},
+      {"lyapunov --system henon --iterations 0", "iterations = 0"},
+      {"lyapunov --system henon --exponents 3", "exponents = 3"},
+      {"scan2d --system henon --param a=0:1:3 --param2 b=0:1:0", "COUNT = 0"},
+      {"orbit --system logistic --set r=5", "r = 5"},
+  };
+  for (const auto& c : cases) {
+    CAPTURE(c.args);
+    const auto r = run_tapdyn(std::string(c.args) + o);
+    CAPTURE(r.err);
+    CHECK(r.status == 2);
+    CHECK(r.err_lines() == 1);
+    CHECK(r.err.find(c.says) != std::string::npos);
+    CHECK_FALSE(fs::exists(out));
+  }
+  for (const auto& e : fs::directory_iterator(d.path)) FAIL("stray file " << e.path());
+}
+
+TEST_CASE("an unwritable output path is refused before any work", "[unit]") {
+  for (const char* path : {"/nonexistent-dir/out.dat", "/proc/out.dat"}) {
+    CAPTURE(path);
+    const auto r = run_tapdyn(std::string("sweep --system logistic --param r=2:3:5 -o ") + path);
+    CHECK(r.status == 2);
+    CHECK(r.err_lines() == 1);
+    CHECK(r.err.find(path) != std::string::npos);
+  }
+  const auto p = run_tapdyn("sweep --system logistic --param r=2:3:5 --plot x.png");
+  CHECK(p.status == 2);
+  CHECK(p.err.find("--plot needs -o FILE") != std::string::npos);
+}
+
+TEST_CASE("numerical failure exits 1 with a status, not numbers", "[unit]") {
+  const auto r = run_tapdyn("lyapunov --system logistic --ic 1.5 --iterations 1000");
+  CHECK(r.status == 1);
+  CHECK(r.out.find("escaped") != std::string::npos);
+  CHECK(r.out.find("nan") == std::string::npos);
+}
+
+TEST_CASE("a data file says how to reproduce itself", "[unit]") {
+  TempDir d("cli_repro");
+  const std::string f = d.file("sweep.dat");
+  const auto r = run_tapdyn("sweep --system com-map --param gamma=1:20:40 --random-ics 2 --transient 200 --record 5 -o '" + f + "'");
+  REQUIRE(r.status == 0);
+  const std::string first = tapdyn::testing::slurp(f);
+  const auto t = tapdyn::read_table_text(f);
+  std::string command;
+  for (const auto& l : t.header)
+    if (l.rfind("command: ", 0) == 0) command = l.substr(9);
+  REQUIRE(command.rfind("tapdyn sweep", 0) == 0);
+  fs::remove(f);
+  // Rerun the recorded command verbatim (minus the program name).
+  const auto again = run_tapdyn(command.substr(7));
+  REQUIRE(again.status == 0);
+  CHECK(tapdyn::testing::slurp(f) == first);
+  CHECK(first.find("# gamma = ") == std::string::npos);  // swept, so not listed as fixed
+  CHECK(first.find("# param gamma = 1:20:40") != std::string::npos);
+  CHECK(first.find("# transient = 200") != std::string::npos);
+}
+
+TEST_CASE("systems lists the catalogue and describes one entry", "[unit]") {
+  const auto all = run_tapdyn("systems");
+  CHECK(all.status == 0);
+  for (const char* name : {"com-map", "holmes", "bouncing-ball", "standard", "logistic", "henon", "lozi", "ikeda"})
+    CHECK(all.out.find(name) != std::string::npos);
+  const auto one = run_tapdyn("systems com-map");
+  CHECK(one.status == 0);
+  CHECK(one.out.find("rho = 0.9  in (0, 1]") != std::string::npos);
+  CHECK(one.out.find("physical parameters") != std::string::npos);
+  CHECK(run_tapdyn("systems nosuch").status == 2);
+}
+
+TEST_CASE("lyapunov -o writes lambda and stderr columns", "[unit]") {
+  TempDir d("cli_lyap");
+  const std::string f = d.file("l.dat");
+  const auto r = run_tapdyn("lyapunov --system henon --iterations 1e4 --ic 0.1,0.1 --ic 0,0 -o '" + f + "'");
+  REQUIRE(r.status == 0);
+  const auto t = tapdyn::read_table_text(f);
+  CHECK(t.columns == std::vector<std::string>{"lambda_1", "lambda_2", "stderr_1", "stderr_2"});
+  CHECK(tapdyn::read_table_rows(f).size() == 2);
+  CHECK(r.out.find("Kaplan-Yorke") != std::string::npos);
+}

@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// Runs the tapdyn executable and captures exit status, stdout and stderr.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace tapdyn::testing {
+
+struct RunResult {
+  int status = -1;
+  std::string out, err;
+  /// Number of lines on stderr.
+  int err_lines() const {
+    int n = 0;
+    for (char c : err) n += c == '\n';
+    return n;
+  }
+};
+
+inline std::string read_file(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// Runs `TAPDYN_EXE args` through the shell (args are shell words).
+inline RunResult run_tapdyn(const std::string& args) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const std::string tag = std::to_string(::getpid());
+  const auto out = dir / ("tapdyn_cli_out_" + tag), err = dir / ("tapdyn_cli_err_" + tag);
+  const std::string cmd = std::string("'") + TAPDYN_EXE + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
+  const int rc = std::system(cmd.c_str());
+  RunResult r;
+  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  r.out = read_file(out);
+  r.err = read_file(err);
+  std::filesystem::remove(out);
+  std::filesystem::remove(err);
+  return r;
+}
+
+}  // namespace tapdyn::testing
