@@ -3,7 +3,6 @@
 #include <memory>
 
 #include "subcommands.hpp"
-#include "tapdyn/core/number.hpp"
 #include "tapdyn/maps/catalogue.hpp"
 #include "tapdyn/pipeline/plots.hpp"
 #include "tapdyn/pipeline/runs.hpp"
@@ -30,36 +29,13 @@ cli::Subcommand add_orbit(CLI::App& app) {
             const auto& entry = maps::find_map(spec.system);
             AtomicFile out(f->sys.output);
             const auto runs = pipeline::orbit_runs(spec, f->opt);
-            Provenance prov{"orbit", cli::command_line(), {}, {}};
-            pipeline::describe(spec, prov);
-            visit_fields(f->opt, [&](std::string_view n, auto& v, const char*) {
-              if constexpr (std::is_same_v<std::decay_t<decltype(v)>, double>) prov.add(std::string(n), v);
-              else prov.add(std::string(n), static_cast<long long>(v));
-            });
+            pipeline::write_orbit_table(spec, f->opt, runs, Provenance{"orbit", cli::command_line(), {}, {}}, out);
             bool failed = false;
             for (std::size_t i = 0; i < runs.size(); ++i) {
-              prov.add("status " + std::to_string(i), std::string(to_string(runs[i].status)) +
-                                                          (runs[i].message.empty() ? "" : ": " + runs[i].message));
-              prov.add("period " + std::to_string(i), static_cast<long long>(runs[i].period));
-              failed = failed || runs[i].status != Status::ok;
+              if (runs[i].status == Status::ok) continue;
+              failed = true;
+              cli::inform("orbit", "ic " + std::to_string(i) + ": " + runs[i].message);
             }
-            std::vector<std::string> cols{"ic", "n"};
-            cols.insert(cols.end(), entry.variables.begin(), entry.variables.end());
-            out.write(table_header(prov, cols));
-            std::string rows;
-            for (std::size_t i = 0; i < runs.size(); ++i) {
-              long long n = f->opt.transient;
-              for (const auto& x : runs[i].points) {
-                rows += std::to_string(i) + " " + std::to_string(++n);
-                for (int j = 0; j < x.size(); ++j) {
-                  rows += ' ';
-                  append_double(rows, x(j));
-                }
-                rows += '\n';
-              }
-              if (runs[i].status != Status::ok) cli::inform("orbit", "ic " + std::to_string(i) + ": " + runs[i].message);
-            }
-            out.write(rows);
             out.commit();
             if (f->sys.output != "-") cli::inform("orbit", "wrote " + f->sys.output);
             if (!f->sys.plot.empty() && entry.variables.size() >= 2) {

@@ -54,14 +54,8 @@ cli::Subcommand add_scan2d(CLI::App& app) {
                                       std::to_string(summary.non_finite) + " non-finite");
             if (f->sys.output != "-") cli::inform("scan2d", "wrote " + f->sys.output);
             if (!f->sys.plot.empty()) {
-              const auto cell = [](const ParamRange& r) {
-                return r.count > 1 ? (r.to - r.from) / static_cast<double>(r.count - 1) : 1.0;
-              };
-              const auto rows = read_table_rows(f->sys.output);
-              double m = 0.0;
-              for (const auto& row : rows) m = std::max(m, std::abs(row[3]));
-              pipeline::plot_scan2d(f->sys.output, f->sys.plot, maps::find_map(c.system).name + " scan", c.param.name,
-                                    c.param2.name, cell(c.param), cell(c.param2), m);
+              pipeline::plot_scan2d(f->sys.output, f->sys.plot, maps::find_map(c.system).name + " scan", c.param,
+                                    c.param2);
               cli::inform("scan2d", "wrote " + f->sys.plot);
             }
             return cli::exit_ok;

@@ -2,7 +2,11 @@
 #include "tapdyn/pipeline/plots.hpp"
 
 #include "tapdyn/core/gnuplot.hpp"
+#include <algorithm>
+#include <cmath>
+
 #include "tapdyn/core/number.hpp"
+#include "tapdyn/core/table.hpp"
 
 namespace tapdyn::pipeline {
 
@@ -19,10 +23,11 @@ void plot_orbit_diagram(const std::string& data, const std::string& png, const s
   if (lambda_column > 0) {
     s += "set multiplot layout 2,1 title " + q(title) + " font ',13'\n";
     s += "set lmargin 10; set rmargin 3\n";
-    s += "set tmargin 1; set bmargin 0; set format x ''\n";
+    s += "set tmargin 1; set bmargin 0.6; set format x ''\n";
+    s += "set offsets graph 0, 0, 0.04, 0.04\n";
     s += "set ylabel " + q(var_label) + "\n";
     s += "plot " + q(data) + " using 1:" + col(var_column) + " with dots lc rgb '#102040' notitle\n";
-    s += "set tmargin 0; set bmargin 4; set format x '%g'\n";
+    s += "set tmargin 0.6; set bmargin 4; set format x '%g'\n";
     s += "set xlabel " + q(param_label) + "\n";
     s += "set ylabel 'largest Lyapunov exponent {/Symbol l}_1'\n";
     s += "set grid ytics\n";
@@ -48,10 +53,19 @@ void plot_phase_portrait(const std::string& data, const std::string& png, const 
   render_png(png, s, 900, 800);
 }
 
-void plot_scan2d(const std::string& data, const std::string& png, const std::string& title, const std::string& p1,
-                 const std::string& p2, double cell1, double cell2, double lambda_abs_max) {
-  const double m = lambda_abs_max > 0 ? lambda_abs_max : 1.0;
+void plot_scan2d(const std::string& data, const std::string& png, const std::string& title, const ParamRange& r1,
+                 const ParamRange& r2) {
+  // Symmetric colour range: the largest |λ1| of the file.
+  double m = 0.0;
+  for (const auto& row : read_table_rows(data)) m = std::max(m, std::abs(row.at(3)));
+  if (!(m > 0)) m = 1.0;
+  const auto cell = [](const ParamRange& r) { return r.count > 1 ? (r.to - r.from) / static_cast<double>(r.count - 1) : 1.0; };
+  const double cell1 = cell(r1), cell2 = cell(r2);
+  const std::string& p1 = r1.name;
+  const std::string& p2 = r2.name;
   std::string s;
+  s += "set xrange [" + format_double(r1.from - cell1 / 2) + ":" + format_double(r1.to + cell1 / 2) + "]\n";
+  s += "set yrange [" + format_double(r2.from - cell2 / 2) + ":" + format_double(r2.to + cell2 / 2) + "]\n";
   s += "set multiplot layout 1,2 title " + q(title) + " font ',13'\n";
   s += "set xlabel " + q(p1) + "\nset ylabel " + q(p2) + "\n";
   s += "set style fill solid noborder\n";
@@ -70,17 +84,17 @@ void plot_scan2d(const std::string& data, const std::string& png, const std::str
 }
 
 void plot_lyapunov_convergence(const std::string& data, const std::string& png, const std::string& title, int k) {
+  // One panel per exponent, each on its own scale, so the convergence of every λ_i shows.
   std::string s;
-  s += "set title " + q(title) + "\n";
-  s += "set xlabel 'iterations averaged'\nset ylabel 'running estimate of {/Symbol l}_i'\n";
-  s += "set logscale x\nset grid\nset key outside right\n";
-  s += "plot ";
+  s += "set multiplot layout " + std::to_string(k) + ",1 title " + q(title) + " font ',13'\n";
+  s += "set logscale x\nset grid\nset format y '%.4g'\n";
   for (int i = 0; i < k; ++i) {
-    s += (i ? ", " : "") + q(data) + " using 1:" + col(i + 2) + " with linespoints pt 7 ps 0.6 title '{/Symbol l}_" +
-         std::to_string(i + 1) + "'";
+    if (i == k - 1) s += "set xlabel 'iterations averaged'\n";
+    s += "set ylabel 'running {/Symbol l}_" + std::to_string(i + 1) + "'\n";
+    s += "plot " + q(data) + " using 1:" + col(i + 2) + " with linespoints pt 7 ps 0.6 lc rgb '#b02020' notitle\n";
   }
-  s += "\n";
-  render_png(png, s, 1000, 650);
+  s += "unset multiplot\n";
+  render_png(png, s, 1000, 300 + 250 * k);
 }
 
 }  // namespace tapdyn::pipeline

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "tapdyn/pipeline/runs.hpp"
 
+#include <cstdio>
+
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/number.hpp"
 #include "tapdyn/maps/catalogue.hpp"
@@ -80,6 +82,119 @@ std::vector<OrbitRun> orbit_runs(const RunSpec& s, const analysis::OrbitOptions&
         m));
   }
   return out;
+}
+
+}  // namespace tapdyn::pipeline
+
+namespace tapdyn::pipeline {
+
+namespace {
+template <class O>
+void add_options(O opts, Provenance& p) {
+  visit_fields(opts, [&](std::string_view n, auto& v, const char*) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(v)>, double>) p.add(std::string(n), v);
+    else p.add(std::string(n), static_cast<long long>(v));
+  });
+}
+std::string pad(std::string s, std::size_t w) {
+  if (s.size() < w) s.insert(0, w - s.size(), ' ');
+  return s;
+}
+int n_exponents(const analysis::LyapunovOptions& o, const RunSpec& s) {
+  return o.exponents == 0 ? static_cast<int>(maps::find_map(s.system).variables.size()) : o.exponents;
+}
+}  // namespace
+
+std::string lyapunov_report(const RunSpec& s, const analysis::LyapunovOptions& o,
+                            const std::vector<analysis::LyapunovResult>& results) {
+  const auto ics = effective_ics(s);
+  std::string t;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const auto& r = results[i];
+    std::string ic;
+    for (std::size_t j = 0; j < ics[i].size(); ++j) ic += (j ? ", " : "") + format_double(ics[i][j]);
+    t += s.system + " from (" + ic + "): " + std::to_string(o.iterations) + " iterations after " +
+         std::to_string(o.transient) + " transient, " + std::to_string(o.blocks) + " blocks\n";
+    if (r.status != Status::ok) {
+      t += "  status " + std::string(to_string(r.status)) + ": " + r.message + "\n";
+      continue;
+    }
+    t += "  i  " + pad("lambda_i", 22) + pad("stderr", 12) + "\n";
+    for (int j = 0; j < r.exponents.size(); ++j) {
+      char se[32];
+      std::snprintf(se, sizeof se, "%.3g", r.standard_errors(j));
+      t += "  " + std::to_string(j + 1) + "  " + pad(format_double(r.exponents(j)), 22) + pad(se, 12) + "\n";
+    }
+    if (r.exponents.size() == static_cast<Eigen::Index>(ics[i].size())) {
+      t += "  sum = " + format_double(r.exponents.sum()) + "   <ln|det J|> = " + format_double(r.mean_log_det) +
+           "   Kaplan-Yorke dimension = " + format_double(analysis::kaplan_yorke_dimension(r.exponents)) + "\n";
+    }
+  }
+  return t;
+}
+
+void write_lyapunov_table(const RunSpec& s, const analysis::LyapunovOptions& o,
+                          const std::vector<analysis::LyapunovResult>& results, Provenance p, AtomicFile& out) {
+  describe(s, p);
+  add_options(o, p);
+  p.note("method: QR (Householder) re-orthonormalisation every iteration; Benettin et al., Meccanica 15, 9 (1980)");
+  p.note("rows: one per initial condition whose orbit stayed finite (in --ic order); stderr over blocks");
+  const int k = n_exponents(o, s);
+  std::vector<std::string> cols;
+  for (int j = 1; j <= k; ++j) cols.push_back("lambda_" + std::to_string(j));
+  for (int j = 1; j <= k; ++j) cols.push_back("stderr_" + std::to_string(j));
+  std::string rows = table_header(p, cols);
+  for (const auto& r : results) {
+    if (r.status != Status::ok) continue;
+    for (int j = 0; j < r.exponents.size(); ++j) rows += (j ? " " : "") + format_double(r.exponents(j));
+    for (int j = 0; j < r.standard_errors.size(); ++j) rows += " " + format_double(r.standard_errors(j));
+    rows += "\n";
+  }
+  out.write(rows);
+}
+
+void write_lyapunov_convergence(const analysis::LyapunovResult& r, const analysis::LyapunovOptions& o,
+                                AtomicFile& out) {
+  std::string s = "# running estimates of the exponents after each block\n# iterations";
+  for (int j = 0; j < r.exponents.size(); ++j) s += " lambda_" + std::to_string(j + 1);
+  s += "\n";
+  Eigen::VectorXd acc = Eigen::VectorXd::Zero(r.exponents.size());
+  const long long len = o.iterations / o.blocks;
+  for (std::size_t b = 0; b < r.block_means.size(); ++b) {
+    acc += r.block_means[b];
+    s += std::to_string(static_cast<long long>(b + 1) * len);
+    for (int j = 0; j < acc.size(); ++j) s += " " + format_double(acc(j) / static_cast<double>(b + 1));
+    s += "\n";
+  }
+  out.write(s);
+}
+
+void write_orbit_table(const RunSpec& s, const analysis::OrbitOptions& o, const std::vector<OrbitRun>& runs,
+                       Provenance p, AtomicFile& out) {
+  describe(s, p);
+  add_options(o, p);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    p.add("status " + std::to_string(i),
+          std::string(to_string(runs[i].status)) + (runs[i].message.empty() ? "" : ": " + runs[i].message));
+    p.add("period " + std::to_string(i), static_cast<long long>(runs[i].period));
+  }
+  p.note("rows: the recorded points of each orbit with status ok; n counts map iterations");
+  std::vector<std::string> cols{"ic", "n"};
+  const auto& vars = maps::find_map(s.system).variables;
+  cols.insert(cols.end(), vars.begin(), vars.end());
+  std::string rows = table_header(p, cols);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    long long n = o.transient;
+    for (const auto& x : runs[i].points) {
+      rows += std::to_string(i) + " " + std::to_string(++n);
+      for (int j = 0; j < x.size(); ++j) {
+        rows += ' ';
+        append_double(rows, x(j));
+      }
+      rows += '\n';
+    }
+  }
+  out.write(rows);
 }
 
 }  // namespace tapdyn::pipeline

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "tapdyn/core/spec.hpp"
+
 namespace tapdyn::pipeline {
 
 /// Orbit diagram (column `var` against column 1) from a sweep points file; with
@@ -18,8 +20,9 @@ void plot_phase_portrait(const std::string& data, const std::string& png, const 
                          int y_column, int ic_column);
 
 /// Heat maps of the leading exponent and of the period from a scan2d file.
+/// Cells are boxes of the (linear) grid spacing; the colour range is ±max|λ1| of the file.
 void plot_scan2d(const std::string& data, const std::string& png, const std::string& title,
-                 const std::string& p1, const std::string& p2, double cell1, double cell2, double lambda_abs_max);
+                 const ParamRange& outer, const ParamRange& inner);
 
 /// Running Lyapunov estimates after each block: rows (iterations, λ_1..λ_k).
 void plot_lyapunov_convergence(const std::string& data, const std::string& png, const std::string& title, int k);

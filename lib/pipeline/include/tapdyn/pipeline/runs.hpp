@@ -40,3 +40,24 @@ struct OrbitRun {
 std::vector<OrbitRun> orbit_runs(const RunSpec& s, const analysis::OrbitOptions& o);
 
 }  // namespace tapdyn::pipeline
+
+namespace tapdyn::pipeline {
+
+/// Human-readable table of the spectra (stdout of `tapdyn lyapunov`): per IC the exponents
+/// with standard errors, and for full spectra the sum, ⟨ln|det J|⟩ and the Kaplan–Yorke dimension.
+std::string lyapunov_report(const RunSpec& s, const analysis::LyapunovOptions& o,
+                            const std::vector<analysis::LyapunovResult>& results);
+
+/// Data file of the spectra: one row per IC whose run is ok, columns lambda_1..k stderr_1..k.
+void write_lyapunov_table(const RunSpec& s, const analysis::LyapunovOptions& o,
+                          const std::vector<analysis::LyapunovResult>& results, Provenance p, AtomicFile& out);
+
+/// Running estimates after each block (rows: iterations, λ_1..λ_k) for convergence plots.
+void write_lyapunov_convergence(const analysis::LyapunovResult& r, const analysis::LyapunovOptions& o,
+                                AtomicFile& out);
+
+/// Orbit file: columns ic, n, the state variables; statuses and periods in the header.
+void write_orbit_table(const RunSpec& s, const analysis::OrbitOptions& o, const std::vector<OrbitRun>& runs,
+                       Provenance p, AtomicFile& out);
+
+}  // namespace tapdyn::pipeline

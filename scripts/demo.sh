@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# The main job: orbit diagram of the centre-of-mass map of a tapped column over gamma at the
+# paper's defaults (rho = e = 0.9, P = 2 pi: half-sine taps of 0.05 s at 10 Hz), with the
+# largest Lyapunov exponent beside it. Writes data and PNG pictures under out/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup-deps.sh
+bash scripts/build.sh release
+tapdyn=build/release/tools/tapdyn
+mkdir -p out
+
+# gamma = 2 omega^2 a (1 + e) N / g: 45.9 for the paper's Fig. 5 taps (a = 0.75 d, N = 20)
+# and 61.2 for a = d; the sweep covers both. Four initial conditions per value show
+# coexisting attractors (including the column at rest, v = 0).
+"$tapdyn" sweep --system com-map --param gamma=0:65:1300 \
+  --ic 1,0.5 --random-ics 3 --seed 1 --transient 5000 --record 100 \
+  --lyapunov --lyapunov-iterations 5000 \
+  -o out/com_map_sweep.dat --orbits out/com_map_orbits.dat --plot out/com_map_sweep.png
+
+# A closer look at the first bifurcations, and the paper's tapping case itself.
+"$tapdyn" sweep --system com-map --param gamma=0:12:1200 \
+  --ic 1,0.5 --random-ics 3 --seed 2 --transient 5000 --record 100 \
+  --lyapunov --lyapunov-iterations 5000 \
+  -o out/com_map_sweep_low.dat --plot out/com_map_sweep_low.png
+"$tapdyn" lyapunov --system com-map --set a=0.0015 --set N=20 --set e=0.9 --iterations 1e6 \
+  -o out/com_map_lyapunov.dat --plot out/com_map_lyapunov.png
+"$tapdyn" orbit --system com-map --set a=0.0015 --set N=20 --set e=0.9 --transient 1000 --record 20000 \
+  -o out/com_map_orbit.dat --plot out/com_map_orbit.png
+
+# Two-parameter scan: largest exponent and period over (gamma, rho).
+"$tapdyn" scan2d --system com-map --param gamma=0:12:160 --param2 rho=0.5:1:100 \
+  --transient 2000 --record 64 --lyapunov-iterations 2000 \
+  -o out/com_map_scan.dat --plot out/com_map_scan.png
+
+echo
+echo "demo outputs:"
+for f in out/com_map_sweep.dat out/com_map_sweep.png out/com_map_sweep_low.dat out/com_map_sweep_low.png \
+         out/com_map_lyapunov.dat out/com_map_lyapunov.png out/com_map_orbit.dat out/com_map_orbit.png \
+         out/com_map_scan.dat out/com_map_scan.png out/com_map_orbits.dat; do
+  echo "  $(pwd)/$f"
+done
