@@ -26,7 +26,7 @@ cli::Subcommand add_lyapunov(CLI::App& app) {
   return {sub, [f]() {
             const pipeline::RunSpec spec{f->sys.system, f->sys.assignments(), f->sys.initial_conditions()};
             pipeline::validate(spec);
-            cli::check_outputs(f->sys);
+            cli::check_outputs(f->sys, {}, false);  // the picture comes from the run, not from -o
             const bool to_file = f->sys.output != "-";
             std::unique_ptr<AtomicFile> out;
             if (to_file) out = std::make_unique<AtomicFile>(f->sys.output);

@@ -136,8 +136,8 @@ void add_thread_flag(CLI::App& app, SystemFlags& f) {
       ->default_str("0")->type_name("N");
 }
 
-void check_outputs(const SystemFlags& f, std::initializer_list<std::string> extra_outputs) {
-  if (!f.plot.empty() && f.output == "-") {
+void check_outputs(const SystemFlags& f, std::initializer_list<std::string> extra_outputs, bool plot_reads_output) {
+  if (plot_reads_output && !f.plot.empty() && f.output == "-") {
     throw InvalidArgument("--plot needs -o FILE: the picture is drawn from the data file");
   }
   check_writable(f.output, "output file");

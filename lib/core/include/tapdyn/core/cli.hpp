@@ -78,9 +78,11 @@ void add_output_flags(CLI::App& app, SystemFlags& f, const std::string& what);
 /// Adds --threads.
 void add_thread_flag(CLI::App& app, SystemFlags& f);
 
-/// Fails (InvalidArgument) if --plot is given with output to stdout, checks that the
-/// outputs are writable and, with --plot, that gnuplot is there: all before computing.
-void check_outputs(const SystemFlags& f, std::initializer_list<std::string> extra_outputs = {});
+/// Fails (InvalidArgument) if --plot is given with output to stdout (when the picture is
+/// drawn from the data file), checks that the outputs are writable and, with --plot, that
+/// gnuplot is there: all before computing.
+void check_outputs(const SystemFlags& f, std::initializer_list<std::string> extra_outputs = {},
+                   bool plot_reads_output = true);
 
 /// One line "tapdyn <tool>: <message>" on stderr.
 void inform(const std::string& tool, const std::string& message);
