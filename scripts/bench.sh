@@ -30,9 +30,8 @@ if [ "$repeat" -lt 5 ]; then
 fi
 
 if [ "${BENCH_SKIP_BUILD:-0}" != 1 ]; then
-  scripts/setup-deps.sh
-  cmake --preset bench >/dev/null
-  cmake --build build/bench --target tapdyn com_map_baseline
+  bash scripts/setup-deps.sh
+  bash scripts/build.sh bench
 fi
 tapdyn="$root/build/bench/tools/tapdyn"
 baseline="$root/build/bench/scripts/bench/com_map_baseline"
@@ -70,8 +69,9 @@ stats() {
 }
 
 echo "bench: com-map, gamma = $from:$to:$count, $transient transient + $record recorded iterations, $repeat runs each"
-echo "bench: machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//')," \
-  "$(c++ --version | head -n 1)"
+cxx="$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' build/bench/CMakeCache.txt)"
+echo "bench: machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//');" \
+  "compiler: $("${cxx:-c++}" --version | head -n 1)"
 load_before="$(cut -d' ' -f1-3 /proc/loadavg)"
 echo "bench: load average before: $load_before"
 if awk -v l="${load_before%% *}" -v n="$(nproc)" 'BEGIN { exit !(l > 0.25 * n) }'; then

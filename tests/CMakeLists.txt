@@ -26,8 +26,9 @@ tapdyn_add_tests(maps
           maps/bouncing_ball_test.cpp maps/maps_test.cpp
   LIBS tapdyn::maps GSL::gsl)
 tapdyn_add_tests(analysis
-  SOURCES analysis/lyapunov_test.cpp analysis/orbit_test.cpp
-  LIBS tapdyn::analysis tapdyn::maps)
+  SOURCES analysis/lyapunov_test.cpp analysis/orbit_test.cpp analysis/continuation_test.cpp
+          analysis/periodic_test.cpp
+  LIBS tapdyn::analysis tapdyn::maps GSL::gsl)
 tapdyn_add_tests(pipeline
   SOURCES pipeline/sweep_test.cpp pipeline/scan2d_test.cpp pipeline/merge_test.cpp
   LIBS tapdyn::pipeline)

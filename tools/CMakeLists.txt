@@ -6,6 +6,8 @@ add_executable(tapdyn
   sweep.cpp
   lyapunov.cpp
   scan2d.cpp
-  merge.cpp)
+  merge.cpp
+  periodic.cpp
+  continue.cpp)
 target_link_libraries(tapdyn PRIVATE tapdyn::pipeline GSL::gsl tapdyn::warnings)
 install(TARGETS tapdyn RUNTIME DESTINATION bin)

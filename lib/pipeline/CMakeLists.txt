@@ -2,7 +2,8 @@
 add_library(tapdyn_pipeline
   src/sweep.cpp
   src/plots.cpp
-  src/runs.cpp)
+  src/runs.cpp
+  src/continuation.cpp)
 add_library(tapdyn::pipeline ALIAS tapdyn_pipeline)
 target_include_directories(tapdyn_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tapdyn_pipeline

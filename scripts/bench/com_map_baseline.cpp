@@ -5,7 +5,7 @@
 //
 // Does the work of `tapdyn sweep --system com-map --param gamma=FROM:TO:COUNT --transient
 // TRANSIENT --record RECORD --threads 1 -o OUTFILE` in plain C++, with no tapdyn code: the
-// same grid (ParamRange::value), initial condition (θ, v) = (1, 0.5), map (ComMap with
+// same grid (ParamRange::value in lib/core/src/spec.cpp), initial condition (θ, v) = (1, 0.5), map (ComMap with
 // ρ = 0.9, P = 2π; wrap() of core/wrap.hpp), escape check after every step (max|x_i| > 1e8
 // or non-finite, as analysis::check_state), period detection (analysis::detect_period,
 // p <= 64, tolerance 1e-7·(1 + |x_n|∞), θ distances modulo P) and the same data rows
@@ -55,12 +55,24 @@ inline double circle_distance(double a, double b, double p) {
   return std::min(d, p - d);
 }
 
-// ParamRange::value (linear grid), the last value exactly `to`.
+// ParamRange::value (linear grid): the weighted form (from·(n − i) + to·i)/n, n = count − 1,
+// snapped to the shortest decimal within 2 ulp (the fewest significant digits, 1 to 17,
+// whose correctly rounded value reads back within 2 ulp); value(count − 1) is `to` exactly.
+// std::to_chars with a precision rounds exactly as printf's %.*g does.
 double grid_value(double from, double to, long long count, long long i) {
   if (count == 1) return from;
   if (i == count - 1) return to;
-  const double t = static_cast<double>(i) / static_cast<double>(count - 1);
-  return from + t * (to - from);
+  const double n = static_cast<double>(count - 1), k = static_cast<double>(i);
+  const double v = (from * (n - k) + to * k) / n;
+  const double tol = 2 * (std::nextafter(std::abs(v), INFINITY) - std::abs(v));
+  char buf[40];
+  for (int digits = 1; digits <= 17; ++digits) {
+    const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, digits);
+    double y = 0;
+    std::from_chars(buf, r.ptr, y);
+    if (std::abs(y - v) <= tol) return y;
+  }
+  return v;
 }
 
 // analysis::detect_period on the recorded (θ, v) pairs.

@@ -13,7 +13,7 @@ namespace tapdyn::testing {
 /// Every map of the catalogue (keep in step with maps::AnyMap).
 #define TAPDYN_ALL_MAPS                                                                                    \
   tapdyn::maps::ComMap, tapdyn::maps::HolmesMap, tapdyn::maps::BouncingBallMap, tapdyn::maps::StandardMap, \
-      tapdyn::maps::LogisticMap, tapdyn::maps::HenonMap, tapdyn::maps::LoziMap, tapdyn::maps::IkedaMap
+      tapdyn::maps::LogisticMap, tapdyn::maps::HenonMap, tapdyn::maps::LoziMap, tapdyn::maps::IkedaMap, tapdyn::maps::DelayedLogisticMap
 
 /// A random state where the map is smooth (away from switching lines and kinks) and
 /// defined (the bouncing ball takes off), drawn from a box around the default IC.

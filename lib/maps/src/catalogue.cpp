@@ -28,6 +28,7 @@ std::vector<double*> fields(LogisticMap& m) { return {&m.r}; }
 std::vector<double*> fields(HenonMap& m) { return {&m.a, &m.b}; }
 std::vector<double*> fields(LoziMap& m) { return {&m.a, &m.b}; }
 std::vector<double*> fields(IkedaMap& m) { return {&m.u, &m.a, &m.kappa, &m.eta}; }
+std::vector<double*> fields(DelayedLogisticMap& m) { return {&m.r}; }
 
 std::vector<MapInfo> build_catalogue() {
   std::vector<MapInfo> c;
@@ -144,6 +145,18 @@ std::vector<MapInfo> build_catalogue() {
       {-1.0, -1.0},
       {1.0, 1.0},
       true,
+      0});
+  c.push_back(MapInfo{
+      "delayed-logistic",
+      "delayed logistic map x' = y, y' = r y (1 - x); Neimark-Sacker of the fixed point at r = 2",
+      "Aronson, Chory, Hall, McGehee, Commun. Math. Phys. 83, 303 (1982)",
+      {"x", "y"},
+      {param("r", 1.9, -inf, inf, false, false, "1", "growth rate")},
+      {},
+      {0.4, 0.4},
+      {0.1, 0.1},
+      {0.9, 0.9},
+      false,
       0});
   return c;
 }
@@ -281,6 +294,16 @@ std::vector<Assignment> parameters(const AnyMap& m) {
     for (std::size_t i = 0; i < f.size(); ++i) out.push_back({entry.parameters[i].name, *f[i]});
   }, copy);
   return out;
+}
+
+double* parameter_field(AnyMap& m, std::string_view name) {
+  const MapInfo& entry = info(m);
+  return std::visit([&](auto& mm) -> double* {
+    auto f = fields(mm);
+    for (std::size_t i = 0; i < f.size(); ++i)
+      if (entry.parameters[i].name == name) return f[i];
+    return nullptr;
+  }, m);
 }
 
 int dimension(const AnyMap& m) {

@@ -42,4 +42,17 @@ concept has_periods = requires(const M& m) {
   { m.periods() } -> std::convertible_to<state_t<M>>;
 };
 
+/// A piecewise-smooth map that labels the smooth piece used by the step from x
+/// (`piece(x)`); a change of label along a branch is a border collision.
+template <class M>
+concept has_pieces = requires(const M& m, const state_t<M>& x) {
+  { m.piece(x) } -> std::convertible_to<long long>;
+};
+
+/// A one-parameter family of maps: `family(p)` is the map at parameter value p.
+template <class F>
+concept map_family = requires(const F& f, double p) {
+  { f(p) } -> iterated_map;
+};
+
 }  // namespace tapdyn

@@ -12,6 +12,7 @@
 #include "tapdyn/core/spec.hpp"
 #include "tapdyn/maps/bouncing_ball.hpp"
 #include "tapdyn/maps/com_map.hpp"
+#include "tapdyn/maps/delayed_logistic.hpp"
 #include "tapdyn/maps/henon.hpp"
 #include "tapdyn/maps/holmes.hpp"
 #include "tapdyn/maps/ikeda.hpp"
@@ -23,7 +24,7 @@ namespace tapdyn::maps {
 
 /// Every map of the catalogue, in catalogue order.
 using AnyMap = std::variant<ComMap, HolmesMap, BouncingBallMap, StandardMap, LogisticMap,
-                            HenonMap, LoziMap, IkedaMap>;
+                            HenonMap, LoziMap, IkedaMap, DelayedLogisticMap>;
 
 /// A parameter's name, default, allowed interval, units and meaning.
 struct ParameterInfo {
@@ -62,6 +63,9 @@ std::span<const MapInfo> map_catalogue();
 
 /// The entry called `name`; throws InvalidArgument "unknown system 'x'; known: …".
 const MapInfo& find_map(std::string_view name);
+
+/// Pointer to the field of `m` holding parameter `name` (own parameters only), or nullptr.
+double* parameter_field(AnyMap& m, std::string_view name);
 
 /// Entry of the map held by `m`.
 const MapInfo& info(const AnyMap& m);

@@ -54,6 +54,14 @@ struct ComMap {
     return j;
   }
   State periods() const { return State(period, 0.0); }
+  /// Label of the smooth piece used by the step from x: which lap of the circle θ + v lands
+  /// on and whether it lands in the tap window [0, π] or after it. W jumps where the label
+  /// changes (θ + v ≡ 0 or π mod P): a border-collision boundary for continuation.
+  long long piece(const State& x) const {
+    const double s = x(0) + x(1);
+    const auto lap = static_cast<long long>(std::floor(s / period));
+    return 2 * lap + (wrap(s, period) > std::numbers::pi ? 1 : 0);
+  }
 
   /// (ρ, γ, P) of a tapped column: ρ = e, P = ωT, γ = 2ω²a(1+e)/(g/N).
   static ComMap from_physical(const TapPhysical& p) {

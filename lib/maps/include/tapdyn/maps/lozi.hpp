@@ -21,6 +21,8 @@ struct LoziMap {
     j << (x(0) >= 0.0 ? -a : a), 1.0, b, 0.0;
     return j;
   }
+  /// Smooth piece of the step from x: the kink of |x| at x = 0 is a border-collision boundary.
+  long long piece(const State& x) const { return x(0) >= 0.0 ? 1 : 0; }
 };
 
 }  // namespace tapdyn::maps

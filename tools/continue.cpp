@@ -1,0 +1,72 @@
+// SPDX-License-Identifier: MIT
+// tapdyn continue: pseudo-arclength continuation of a periodic orbit with bifurcation detection.
+#include <iostream>
+#include <memory>
+
+#include "subcommands.hpp"
+#include <cmath>
+
+#include "tapdyn/core/error.hpp"
+#include "tapdyn/pipeline/continuation.hpp"
+
+namespace tapdyn::tools {
+
+cli::Subcommand add_continue(CLI::App& app) {
+  struct Flags {
+    cli::SystemFlags sys;
+    pipeline::ContinueConfig config;
+    std::string param, direction = "up";
+    double start = std::nan("");
+  };
+  auto f = std::make_shared<Flags>();
+  auto* sub = app.add_subcommand("continue", "continue a periodic orbit in one parameter; locate LP, PD, NS, BC");
+  sub->footer("Example: tapdyn continue --system holmes --set alpha=0.8 --param gamma=1.3:5 --start 2 --ic 4.2,6.28 \\\n"
+              "           --max-period 16 -o branch.dat --plot branch.png\n"
+              "Events: LP fold, PD flip (period doubling), NS Neimark-Sacker, BC border collision (non-smooth maps).\n"
+              "With --max-period the branch is switched at each flip onto the doubled period (cascades).\n"
+              "Exit 1 if a branch failed (its part computed so far is still written).");
+  cli::add_system_flags(*sub, f->sys);
+  sub->add_option("--param", f->param, "continued parameter and interval NAME=FROM:TO")->required()->type_name("NAME=FROM:TO");
+  cli::bind_option(*sub, "start", f->start, "parameter value of the initial condition (default: FROM, or TO going down)");
+  sub->add_option("--direction", f->direction, "up, down or both (from the start value)")->default_str("up");
+  cli::bind_fields(*sub, f->config.options);
+  cli::add_output_flags(*sub, f->sys, "branch file");
+  return {sub, [f]() {
+            pipeline::ContinueConfig& c = f->config;
+            c.system = f->sys.system;
+            c.sets = f->sys.assignments();
+            const auto ics = f->sys.initial_conditions();
+            if (ics.size() > 1) throw InvalidArgument("continue takes one --ic; got " + std::to_string(ics.size()));
+            if (!ics.empty()) c.ic = ics.front();
+            const auto eq = f->param.find('=');
+            const auto colon = f->param.find(':', eq == std::string::npos ? 0 : eq);
+            if (eq == std::string::npos || colon == std::string::npos || f->param.find(':', colon + 1) != std::string::npos) {
+              throw InvalidArgument("--param '" + f->param + "': expected NAME=FROM:TO");
+            }
+            c.param = f->param.substr(0, eq);
+            c.from = parse_double(f->param.substr(eq + 1, colon - eq - 1), "--param FROM");
+            c.to = parse_double(f->param.substr(colon + 1), "--param TO");
+            if (f->direction == "up" || f->direction == "both") c.options.direction = 1;
+            else if (f->direction == "down") c.options.direction = -1;
+            else throw InvalidArgument("--direction '" + f->direction + "'; allowed: up, down, both");
+            c.both_directions = f->direction == "both";
+            c.start = std::isnan(f->start) ? (c.options.direction > 0 ? c.from : c.to) : f->start;
+            pipeline::validate(c);
+            cli::check_outputs(f->sys);
+            AtomicFile out(f->sys.output);
+            const auto run = pipeline::run_continuation(c);
+            pipeline::write_branches(c, run, Provenance{"continue", cli::command_line(), {}, {}}, out);
+            out.commit();
+            std::cerr << pipeline::continuation_report(c, run);
+            if (f->sys.output != "-") cli::inform("continue", "wrote " + f->sys.output);
+            if (!f->sys.plot.empty()) {
+              pipeline::plot_branches(c, f->sys.output, f->sys.plot);
+              cli::inform("continue", "wrote " + f->sys.plot);
+            }
+            bool failed = false;
+            for (const auto& r : run.results) failed = failed || r.status != Status::ok;
+            return failed ? cli::exit_failure : cli::exit_ok;
+          }};
+}
+
+}  // namespace tapdyn::tools
