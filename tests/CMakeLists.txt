@@ -38,3 +38,10 @@ target_compile_definitions(tapdyn_tools_tests PRIVATE
   TAPDYN_EXE="$<TARGET_FILE:tapdyn>"
   TAPDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(tapdyn_tools_tests tapdyn)
+tapdyn_add_tests(dem
+  SOURCES dem/floor_test.cpp dem/contact_test.cpp dem/column_test.cpp dem/case_test.cpp dem/cli_test.cpp
+  LIBS tapdyn::dem tapdyn::core)
+target_compile_definitions(tapdyn_dem_tests PRIVATE
+  TAPDYN_EXE="$<TARGET_FILE:tapdyn>"
+  TAPDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(tapdyn_dem_tests tapdyn)

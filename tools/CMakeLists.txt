@@ -6,6 +6,7 @@ add_executable(tapdyn
   sweep.cpp
   lyapunov.cpp
   scan2d.cpp
-  merge.cpp)
-target_link_libraries(tapdyn PRIVATE tapdyn::pipeline GSL::gsl tapdyn::warnings)
+  merge.cpp
+  dem.cpp)
+target_link_libraries(tapdyn PRIVATE tapdyn::pipeline tapdyn::dem GSL::gsl tapdyn::warnings)
 install(TARGETS tapdyn RUNTIME DESTINATION bin)

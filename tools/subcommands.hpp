@@ -10,4 +10,5 @@ cli::Subcommand add_sweep(CLI::App& app);
 cli::Subcommand add_lyapunov(CLI::App& app);
 cli::Subcommand add_scan2d(CLI::App& app);
 cli::Subcommand add_merge(CLI::App& app);
+cli::Subcommand add_dem(CLI::App& app);
 }  // namespace tapdyn::tools

@@ -15,6 +15,7 @@ std::string_view to_string(Status s) {
     case Status::non_finite: return "non_finite";
     case Status::not_converged: return "not_converged";
     case Status::not_run: return "not_run";
+    case Status::overlap_exceeded: return "overlap_exceeded";
   }
   return "unknown";
 }

@@ -13,6 +13,7 @@ enum class Status : int {
   non_finite = 2,     ///< the state became NaN/inf, or a derived map had no image
   not_converged = 3,  ///< an iterative solve did not reach its tolerance
   not_run = 4,        ///< the method was not started (default value)
+  overlap_exceeded = 5,  ///< a DEM contact overlap exceeded its limit (time step too long or K1 too soft)
 };
 
 /// Lower-case name of a status ("ok", "escaped", ...).

@@ -1,0 +1,185 @@
+// SPDX-License-Identifier: MIT
+#include "tapdyn/dem/output.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "tapdyn/core/gnuplot.hpp"
+#include "tapdyn/core/number.hpp"
+
+namespace tapdyn::dem {
+
+namespace {
+std::string join(const std::string& dir, const char* name) { return (std::filesystem::path(dir) / name).string(); }
+
+void row(std::string& out, std::initializer_list<double> values) {
+  bool first = true;
+  for (double v : values) {
+    if (!first) out += ' ';
+    append_double(out, v);
+    first = false;
+  }
+  out += '\n';
+}
+
+void write_table(const std::string& path, const Provenance& p, const std::vector<std::string>& columns,
+                 const std::string& body) {
+  AtomicFile f(path);
+  f.write(table_header(p, columns));
+  f.write(body);
+  f.commit();
+}
+}  // namespace
+
+void describe(const DemCase& c, const RunResult& r, Provenance& p) {
+  DemCase copy = c;
+  visit_fields(copy, [&p](std::string_view name, auto& ref, const char*) {
+    using T = std::remove_reference_t<decltype(ref)>;
+    if constexpr (std::is_same_v<T, std::string>) p.add(std::string(name), ref);
+    else if constexpr (std::is_same_v<T, bool>) p.add(std::string(name), std::string(ref ? "true" : "false"));
+    else p.add(std::string(name), ref);
+  });
+  p.add("k2", c.k1 / (c.restitution * c.restitution));
+  p.add("dt_paper_estimate", r.time_step.dt_paper);
+  p.add("contact_time", r.time_step.contact_time);
+  p.add("dt_chosen", r.time_step.dt);
+  p.add("trial_worst_overlap", r.time_step.worst_overlap);
+  p.add("worst_overlap", r.worst_overlap);
+  p.add("overlap_limit", r.overlap_limit);
+  p.add("steps", r.steps);
+  p.add("status", std::string(to_string(r.status)));
+  p.note("units: cm, g, s (forces dyn, energies erg); sphere 1 is the lowest");
+  p.note("contact: Walton & Braun, J. Rheol. 30, 949 (1986); integrator: leapfrog, Blackmore et al. eqs. (2)-(3)");
+}
+
+std::vector<std::string> write_outputs(const DemCase& c, const RunResult& r, const Provenance& base,
+                                       const std::string& dir) {
+  std::vector<std::string> written;
+  const std::size_t n = r.final_state.y.size();
+  if (c.write_trajectories && !r.trajectories.empty()) {
+    std::vector<std::string> cols{"t"};
+    for (std::size_t k = 1; k <= n; ++k) cols.push_back("y_" + std::to_string(k));
+    for (std::size_t k = 1; k <= n; ++k) cols.push_back("v_" + std::to_string(k));
+    std::string body;
+    const std::size_t width = 2 * n + 1;
+    for (std::size_t i = 0; i + width <= r.trajectories.size(); i += width) {
+      for (std::size_t j = 0; j < width; ++j) {
+        if (j) body += ' ';
+        append_double(body, r.trajectories[i + j]);
+      }
+      body += '\n';
+    }
+    Provenance p = base;
+    p.note("trajectories: sphere centres y_k (cm) and synchronous velocities v_k (cm/s) at the output times");
+    written.push_back(join(dir, "trajectories.dat"));
+    write_table(written.back(), p, cols, body);
+  }
+  if (c.write_com && !r.samples.empty()) {
+    double ke_max = 0.0;
+    for (const auto& s : r.samples) ke_max = std::max(ke_max, s.ke);
+    std::string body;
+    for (const auto& s : r.samples)
+      row(body, {s.t, s.floor_y, s.floor_v, s.com_y, s.com_v, s.ke, ke_max > 0.0 ? s.ke / ke_max : 0.0});
+    Provenance p = base;
+    p.add("ke_max", ke_max);
+    p.note("com: floor position/velocity, centre of mass height/velocity, kinetic energy and KE/KE_max");
+    written.push_back(join(dir, "com.dat"));
+    write_table(written.back(), p, {"t", "floor_y", "floor_v", "com_y", "com_v", "ke", "ke_norm"}, body);
+  }
+  if (c.write_energy && !r.samples.empty()) {
+    std::string body;
+    for (const auto& s : r.samples)
+      row(body, {s.t, s.ke_leapfrog, s.pe, s.elastic, s.dissipated, s.floor_work, s.residual,
+                 s.residual / std::abs(r.initial_energy), s.residual_sync / std::abs(r.initial_energy)});
+    Provenance p = base;
+    p.add("initial_energy", r.initial_energy);
+    p.note("audit: ke_leapfrog + pe + elastic + dissipated = initial_energy + floor_work + residual (erg)");
+    p.note("ke_leapfrog = sum m v(i-1/2) v(i+1/2)/2 makes the audit exact; rel_residual_sync uses sum m v(i)^2/2 (O(dt^2))");
+    written.push_back(join(dir, "energy.dat"));
+    write_table(written.back(), p,
+                {"t", "ke_leapfrog", "pe", "elastic", "dissipated", "floor_work", "residual", "rel_residual",
+                 "rel_residual_sync"},
+                body);
+  }
+  if (c.write_taps) {
+    std::string body;
+    for (const auto& t : r.taps)
+      row(body, {static_cast<double>(t.tap), t.t_start, t.com_y, t.com_v, t.com_y_max, t.landed ? 1.0 : 0.0,
+                 t.t_land, t.delay, t.phase, t.v_land});
+    Provenance p = base;
+    p.note("taps: centre of mass at each tap start; landing = first downward crossing of that height after rising");
+    p.note("phase = delay * frequency (periodic taps, vibration) or delay / tap_duration (single tap); "
+           "landing columns are 0 when landed = 0");
+    written.push_back(join(dir, "taps.dat"));
+    write_table(written.back(), p,
+                {"tap", "t_start", "com_y", "com_v", "com_y_max", "landed", "t_land", "delay", "phase", "v_land"},
+                body);
+  }
+  return written;
+}
+
+std::string summary(const DemCase& c, const RunResult& r) {
+  std::string s;
+  auto line = [&s](const std::string& k, const std::string& v) { s += k + ": " + v + "\n"; };
+  line("case", c.title);
+  line("spheres", std::to_string(c.n_spheres) + " (d = " + format_double(c.diameter) + " cm, rho = " +
+                      format_double(c.density) + " g/cm^3, e = " + format_double(c.restitution) + ", K1 = " +
+                      format_double(c.k1) + " dyn/cm)");
+  line("floor", c.floor + " (a = " + format_double(c.amplitude) + " cm, tau = " + format_double(c.tap_duration) +
+                    " s, t0 = " + format_double(c.tap_start) + " s, f = " + format_double(c.frequency) + " Hz)");
+  line("time step", "dt = " + format_double(r.time_step.dt) + " s (paper estimate " +
+                        format_double(r.time_step.dt_paper) + " s, contact " +
+                        format_double(r.time_step.contact_time / r.time_step.dt) + " steps, " +
+                        std::to_string(r.time_step.refinements) + " halvings)");
+  line("worst overlap", format_double(r.worst_overlap) + " cm = " + format_double(r.worst_overlap / c.diameter) +
+                            " d at " + r.worst_contact + " (limit " + format_double(r.overlap_limit) + " cm)");
+  line("steps", std::to_string(r.steps) + " in " + format_double(r.wall_seconds) + " s (" +
+                    format_double(r.particle_steps_per_second()) + " particle-steps/s)");
+  if (!r.samples.empty()) {
+    double worst = 0.0, rise = -1e300;
+    for (const auto& x : r.samples) {
+      worst = std::max(worst, std::abs(x.residual));
+      rise = std::max(rise, x.com_y);
+    }
+    line("energy audit", "max |residual| / E0 = " + format_double(worst / std::abs(r.initial_energy)));
+    line("centre of mass", "start " + format_double(r.samples.front().com_y) + " cm, max " + format_double(rise) +
+                               " cm");
+  }
+  line("taps recorded", std::to_string(r.taps.size()));
+  line("status", std::string(to_string(r.status)) + (r.status == Status::ok ? "" : ": " + r.message));
+  return s;
+}
+
+std::vector<std::string> plot_outputs(const DemCase& c, const RunResult& r, const std::string& dir) {
+  std::vector<std::string> written;
+  const std::size_t n = r.final_state.y.size();
+  const std::string traj = join(dir, "trajectories.dat"), com = join(dir, "com.dat");
+  std::string arrows;
+  for (const auto& t : r.taps)
+    arrows += "set arrow from " + format_double(t.t_start) + ", graph 0.06 to " + format_double(t.t_start) +
+              ", graph 0 lc rgb '#b02020' lw 2\n";
+  if (c.write_trajectories && std::filesystem::exists(traj)) {
+    std::string s = "set datafile commentschars '#'\n";
+    s += "set title " + gnuplot_quote(c.title + ": sphere centres y_k(t)") + "\n";
+    s += "set xlabel 't (s)'\nset ylabel 'y (cm)'\nset key off\n" + arrows;
+    s += "plot for [k=2:" + std::to_string(n + 1) + "] " + gnuplot_quote(traj) +
+         " using 1:k with lines lw 1 lc rgb '#102040'";
+    if (c.write_com && std::filesystem::exists(com))
+      s += ", " + gnuplot_quote(com) + " using 1:2 with lines lw 2 lc rgb '#b02020'";
+    s += "\n";
+    written.push_back(join(dir, "trajectories.png"));
+    render_png(written.back(), s, 1000, 800);
+  }
+  if (c.write_com && std::filesystem::exists(com)) {
+    std::string s = "set datafile commentschars '#'\n";
+    s += "set title " + gnuplot_quote(c.title + ": normalised kinetic energy KE/KE_max") + "\n";
+    s += "set xlabel 't (s)'\nset ylabel 'KE / KE_{max}'\nset key off\nset yrange [0:1.05]\n" + arrows;
+    s += "plot " + gnuplot_quote(com) + " using 1:7 with lines lw 1.5 lc rgb '#102040'\n";
+    written.push_back(join(dir, "ke.png"));
+    render_png(written.back(), s, 1000, 600);
+  }
+  return written;
+}
+
+}  // namespace tapdyn::dem

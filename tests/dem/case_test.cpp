@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: MIT
+// Case files: loading, overrides, and one clear message per kind of bad input.
+#include <filesystem>
+#include <fstream>
+
+#include "pipeline/support.hpp"
+#include "support/catch.hpp"
+#include "tapdyn/core/error.hpp"
+#include "tapdyn/dem/case.hpp"
+
+using namespace tapdyn::dem;
+using tapdyn::testing::TempDir;
+using Catch::Matchers::Contains;
+
+namespace {
+std::string source(const char* rel) { return std::string(TAPDYN_SOURCE_DIR) + "/" + rel; }
+}  // namespace
+
+TEST_CASE("the paper's cases load and build", "[unit]") {
+  for (const char* f : {"data/cases/fig2.toml", "data/cases/fig4.toml", "data/cases/fig5.toml", "data/cases/fig6.toml"}) {
+    CAPTURE(f);
+    const DemCase c = load_case(source(f));
+    const DemSetup s = build(c);
+    CHECK(s.params.n_spheres() == c.n_spheres);
+    CHECK(s.params.restitution() == Approx(c.restitution).epsilon(1e-15));
+    CHECK(s.y0.size() == static_cast<std::size_t>(c.n_spheres));
+  }
+  const DemCase c5 = load_case(source("data/cases/fig5.toml"));
+  CHECK(c5.floor == "periodic");
+  CHECK(c5.amplitude == 0.15);
+  CHECK(c5.tap_start == 0.4);
+}
+
+TEST_CASE("--set overrides every kind of field", "[unit]") {
+  DemCase c;
+  apply_setting(c, "n_spheres=7");
+  apply_setting(c, "k1=2e7");
+  apply_setting(c, "floor=periodic");
+  apply_setting(c, "write_trajectories=false");
+  CHECK(c.n_spheres == 7);
+  CHECK(c.k1 == 2e7);
+  CHECK(c.floor == "periodic");
+  CHECK_FALSE(c.write_trajectories);
+  CHECK_THROWS_WITH(apply_setting(c, "diamter=0.2"), Contains("unknown case key 'diamter'") && Contains("diameter"));
+  CHECK_THROWS_WITH(apply_setting(c, "k1=abc"), Contains("--set k1"));
+  CHECK_THROWS_WITH(apply_setting(c, "k1"), Contains("KEY=VALUE"));
+}
+
+TEST_CASE("case files: unknown keys and wrong types are rejected, listing the valid keys", "[unit]") {
+  TempDir d("dem_case");
+  const std::string path = d.file("c.toml");
+  {
+    std::ofstream(path) << "n_spheres = 5\ndiamter = 0.2\n";
+  }
+  CHECK_THROWS_WITH(load_case(path), Contains("unknown case key 'diamter'") && Contains("valid keys: title, n_spheres"));
+  {
+    std::ofstream(path) << "n_spheres = 5.5\n";
+  }
+  CHECK_THROWS_WITH(load_case(path), Contains("'n_spheres'") && Contains("integer"));
+  {
+    std::ofstream(path) << "k1 = \"stiff\"\n";
+  }
+  CHECK_THROWS_WITH(load_case(path), Contains("'k1'") && Contains("number"));
+  {
+    std::ofstream(path) << "k1 = = 3\n";
+  }
+  CHECK_THROWS_AS(load_case(path), tapdyn::InvalidArgument);
+  CHECK_THROWS_AS(load_case(d.file("missing.toml")), tapdyn::IoError);
+}
+
+TEST_CASE("bad physical input: one message naming the key and the constraint", "[unit]") {
+  struct Bad {
+    const char* set;
+    const char* says;
+  };
+  const Bad cases[] = {
+      {"n_spheres=0", "n_spheres = 0; must be >= 1"},
+      {"diameter=-0.2", "diameter = -0.2; must be > 0"},
+      {"diameter=0", "diameter = 0; must be > 0"},
+      {"density=0", "density = 0; must be > 0"},
+      {"k1=-1", "k1 = -1; must be > 0"},
+      {"restitution=1.2", "restitution = 1.2; must be in (0, 1), i.e. K2 = K1/e^2 > K1"},
+      {"restitution=1", "restitution = 1;"},
+      {"tap_duration=0", "tap_duration = 0; must be > 0"},
+      {"tap_start=-0.1", "tap_start = -0.1; a tap must not start before t = 0"},
+      {"initial_gap=-0.01", "initial_gap = -0.01; initial positions would overlap"},
+      {"floor=tapping", "floor = 'tapping'"},
+      {"duration=0", "duration = 0"},
+  };
+  for (const auto& b : cases) {
+    CAPTURE(b.set);
+    DemCase c;
+    apply_setting(c, b.set);
+    CHECK_THROWS_WITH(build(c), Contains(b.says));
+  }
+}
