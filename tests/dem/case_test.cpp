@@ -31,7 +31,7 @@ TEST_CASE("the paper's cases load and build", "[unit]") {
   CHECK(c5.tap_start == 0.4);
 }
 
-TEST_CASE("--set overrides every kind of field", "[unit]") {
+TEST_CASE("overrides (--set) reach every kind of field", "[unit]") {
   DemCase c;
   apply_setting(c, "n_spheres=7");
   apply_setting(c, "k1=2e7");
