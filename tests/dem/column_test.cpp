@@ -49,9 +49,10 @@ TEST_CASE("static column on the loading branch: the contact under k spheres carr
     worst_v = std::max(worst_v, std::abs(s.v[i]));
   }
   CAPTURE(worst_rel, worst_v, r.steps);
-  // Round-off: overlaps (~1e-5 cm) are differences of positions ~4 cm known to ~1e-15 cm, so ~1e-10
-  // relative; measured 2026-12-13 (ci build, x86-64) well below; 1e-8 leaves a 100× margin.
-  CHECK(worst_rel < 1e-8);
+  // Round-off: the top overlap (m g/K1 ≈ 1e-6 cm) is a difference of positions ~4 cm whose ulp is
+  // 8.9e-16 cm, i.e. ~1e-9 relative per rounding. Empirical: 5.0e-9 measured 2026-12-13 (ci build,
+  // x86-64, 1.5e5 steps); 5e-8 is a 10× margin.
+  CHECK(worst_rel < 5e-8);
   CHECK(worst_v < 1e-9);  // cm/s; the column stays at rest
 }
 

@@ -40,8 +40,8 @@ struct Bounce {
 // A sphere thrown down at 100 cm/s (as if dropped from 5.1 cm) onto a fixed floor from a gap of
 // 1e-3 cm, followed until it has left the floor. Velocities: v^(i−1/2) at the steps just before the
 // geometric contact and just after the separation, corrected for gravity's impulse g·(contact time).
-Bounce drop(double k1, double e, double steps_per_contact) {
-  const ColumnParams p = column(1, k1, e);
+Bounce drop(double k1, double e, double steps_per_contact, double g = 981.0) {
+  const ColumnParams p = column(1, k1, e, g);
   const double dt = contact_dt(p, steps_per_contact);
   ColumnState s = initial_state(p, {0.1 + 1e-3}, {-100.0}, dt, 0.0);
   const ColumnConstants c = constants(p);
@@ -49,7 +49,6 @@ Bounce drop(double k1, double e, double steps_per_contact) {
   b.dt = dt;
   bool in = false, force_gone = false;
   long long first = -1, last = -1, force_steps = 0;
-  double v_before = s.v[0];
   for (long long i = 0; i < 1000000; ++i) {
     const double v_half = s.v[0];
     advance(s, c);
@@ -72,9 +71,7 @@ Bounce drop(double k1, double e, double steps_per_contact) {
         break;
       }
     }
-    v_before = v_half;
   }
-  (void)v_before;
   const double contact = static_cast<double>(last - first) * dt;
   b.v_in -= p.gravity * 0.5 * dt;  // v at the contact step rather than half a step before (free fall)
   b.v_out += p.gravity * contact;  // remove gravity's impulse during the contact
@@ -108,10 +105,12 @@ TEST_CASE("single sphere on a fixed floor: rebound ratio, contact duration, resi
 }
 
 TEST_CASE("single sphere: the rebound ratio converges to sqrt(K1/K2) as dt decreases", "[physics]") {
+  // Without gravity, so that only the time step separates the measured ratio from √(K1/K2)
+  // (with gravity it levels off at the ~1e-4 bias of g t_c / v, see the test above).
   const double e = 0.9;
   std::vector<double> err;
   for (double steps : {12.5, 25.0, 50.0, 100.0, 200.0}) {
-    const Bounce b = drop(1e9, e, steps);
+    const Bounce b = drop(1e9, e, steps, 0.0);
     err.push_back(std::abs(-b.v_out / b.v_in - e));
     CAPTURE(steps, err.back());
   }
