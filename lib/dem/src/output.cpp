@@ -162,7 +162,7 @@ std::vector<std::string> plot_outputs(const DemCase& c, const RunResult& r, cons
   if (c.write_trajectories && std::filesystem::exists(traj)) {
     std::string s = "set datafile commentschars '#'\n";
     s += "set title " + gnuplot_quote(c.title + ": sphere centres y_k(t)") + "\n";
-    s += "set xlabel 't (s)'\nset ylabel 'y (cm)'\nset key off\n" + arrows;
+    s += "set xlabel 't (s)'\nset ylabel 'y (cm)'\nset key off\nset autoscale xfix\n" + arrows;
     s += "plot for [k=2:" + std::to_string(n + 1) + "] " + gnuplot_quote(traj) +
          " using 1:k with lines lw 1 lc rgb '#102040'";
     if (c.write_com && std::filesystem::exists(com))
@@ -173,8 +173,8 @@ std::vector<std::string> plot_outputs(const DemCase& c, const RunResult& r, cons
   }
   if (c.write_com && std::filesystem::exists(com)) {
     std::string s = "set datafile commentschars '#'\n";
-    s += "set title " + gnuplot_quote(c.title + ": normalised kinetic energy KE/KE_max") + "\n";
-    s += "set xlabel 't (s)'\nset ylabel 'KE / KE_{max}'\nset key off\nset yrange [0:1.05]\n" + arrows;
+    s += "set title " + gnuplot_quote(c.title + ": normalised kinetic energy KE/KE_{max}") + "\n";
+    s += "set xlabel 't (s)'\nset ylabel 'KE / KE_{max}'\nset key off\nset yrange [0:1.05]\nset autoscale xfix\n" + arrows;
     s += "plot " + gnuplot_quote(com) + " using 1:7 with lines lw 1.5 lc rgb '#102040'\n";
     written.push_back(join(dir, "ke.png"));
     render_png(written.back(), s, 1000, 600);
