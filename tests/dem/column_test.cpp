@@ -84,6 +84,25 @@ TEST_CASE("energy audit on a tapped column closes to 1e-6 of the initial energy"
   CHECK(min_diss > -1e-9 * e0);
 }
 
+TEST_CASE("the audit identity holds for every floor motion", "[physics]") {
+  const Floor floors[] = {Floor{FloorMotion::periodic, 0.15, 0.05, 0.013, 10.0, 0},
+                          Floor{FloorMotion::vibration, 0.05, 0.05, 0.0, 25.0, 0}};
+  for (const Floor& f : floors) {
+    CAPTURE(to_string(f.motion));
+    const ColumnParams p = column(5, 1e7, 0.9, 981.0, f);
+    const std::vector<double> y0 = resting_positions(p);
+    RunOptions o;
+    o.duration = 0.25;
+    const RunResult r = run(p, y0, std::vector<double>(5, 0.0), o);
+    REQUIRE(r.status == Status::ok);
+    double worst = 0.0;
+    for (const auto& s : r.samples) worst = std::max(worst, std::abs(s.residual));
+    CAPTURE(worst / r.initial_energy, r.samples.back().floor_work / r.initial_energy);
+    CHECK(worst <= 1e-10 * r.initial_energy);  // an identity of the scheme; round-off is ~1e-13
+    CHECK(r.samples.back().floor_work > 0.0);
+  }
+}
+
 TEST_CASE("centre of mass rise after one tap changes < 2% when K1 is multiplied by 10 at fixed e", "[physics]") {
   std::vector<double> rise;
   for (double k1 : {1e8, 1e9}) {  // the cases' K1 and ten times it

@@ -2,6 +2,7 @@
 // Walton–Braun contacts against analytic contact mechanics (Walton & Braun, J. Rheol. 30, 949, 1986):
 // restitution e = √(K1/K2), duration t_c = (π/2)√(m*/K1)(1 + e), residual overlap δ0 = (1 − e²) δmax.
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -146,4 +147,27 @@ TEST_CASE("two spheres colliding without gravity: momentum to round-off, post-co
   const double tol = 1e-3 * std::abs(v1 - v2);  // the restitution is resolved to 1e-3 (test above)
   CHECK_THAT(s.v[0], WithinAbs(((1 - e) * v1 + (1 + e) * v2) / 2, tol));
   CHECK_THAT(s.v[1], WithinAbs(((1 + e) * v1 + (1 - e) * v2) / 2, tol));
+}
+
+TEST_CASE("unequal spheres (per-particle diameters and densities): momentum and restitution", "[physics]") {
+  // v1' = (m1 v1 + m2 v2 − m2 e (v1 − v2))/(m1 + m2), v2' = (m1 v1 + m2 v2 + m1 e (v1 − v2))/(m1 + m2).
+  ColumnParams p = column(2, 1e7, 0.8, 0.0);
+  p.diameters = {0.3, 0.2};
+  p.densities = {2.5, 7.8};  // glass below, steel above
+  const double m1 = p.mass(0), m2 = p.mass(1), e = p.restitution(), v1 = 20.0, v2 = -40.0;
+  const double dt = contact_dt(p, 50.0);
+  ColumnState s = initial_state(p, {10.0, 10.25 + 1e-3}, {v1, v2}, dt, 0.0);
+  const ColumnConstants c = constants(p);
+  const double p0 = m1 * s.v[0] + m2 * s.v[1];
+  bool touched = false;
+  for (int i = 0; i < 200000; ++i) {
+    advance(s, c);
+    if (s.delta_prev[1] > 0.0) touched = true;
+    if (touched && s.delta_prev[1] <= 0.0) break;
+  }
+  REQUIRE(touched);
+  CHECK_THAT(m1 * s.v[0] + m2 * s.v[1], WithinAbs(p0, 1e3 * std::numeric_limits<double>::epsilon() * std::abs(p0)));
+  const double tol = 1e-3 * std::abs(v1 - v2);  // restitution resolved to 1e-3 at 50 steps per contact
+  CHECK_THAT(s.v[0], WithinAbs((m1 * v1 + m2 * v2 - m2 * e * (v1 - v2)) / (m1 + m2), tol));
+  CHECK_THAT(s.v[1], WithinAbs((m1 * v1 + m2 * v2 + m1 * e * (v1 - v2)) / (m1 + m2), tol));
 }
