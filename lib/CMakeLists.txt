@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
-# Modules form a DAG: core <- maps <- analysis <- pipeline.
+# Modules form a DAG: core <- maps, analysis (concepts only) <- pipeline; core <- dem.
 add_subdirectory(core)
 add_subdirectory(maps)
 add_subdirectory(analysis)
 add_subdirectory(pipeline)
+add_subdirectory(dem)

@@ -8,6 +8,7 @@ add_executable(tapdyn
   scan2d.cpp
   merge.cpp
   periodic.cpp
-  continue.cpp)
-target_link_libraries(tapdyn PRIVATE tapdyn::pipeline GSL::gsl tapdyn::warnings)
+  continue.cpp
+  dem.cpp)
+target_link_libraries(tapdyn PRIVATE tapdyn::pipeline tapdyn::dem GSL::gsl tapdyn::warnings)
 install(TARGETS tapdyn RUNTIME DESTINATION bin)

@@ -12,4 +12,5 @@ cli::Subcommand add_scan2d(CLI::App& app);
 cli::Subcommand add_merge(CLI::App& app);
 cli::Subcommand add_periodic(CLI::App& app);
 cli::Subcommand add_continue(CLI::App& app);
+cli::Subcommand add_dem(CLI::App& app);
 }  // namespace tapdyn::tools
