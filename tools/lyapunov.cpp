@@ -18,11 +18,12 @@ cli::Subcommand add_lyapunov(CLI::App& app) {
   auto f = std::make_shared<Flags>();
   auto* sub = app.add_subcommand("lyapunov", "Lyapunov spectrum of a map by QR re-orthonormalisation");
   sub->footer("Example: tapdyn lyapunov --system henon --iterations 1e6\n"
-              "Prints a table; -o writes one row per initial condition with columns lambda_1..k stderr_1..k.\n"
+              "Prints a table; -o FILE also writes one row per initial condition: ic, lambda_1..k, stderr_1..k.\n"
+              "--plot draws the convergence of the first initial condition's run.\n"
               "Exponents are per iteration (natural log). Exit 1 if an orbit escapes or becomes non-finite.");
   cli::add_system_flags(*sub, f->sys);
   cli::bind_fields(*sub, f->opt);
-  cli::add_output_flags(*sub, f->sys, "data file (default: the table on stdout only)");
+  cli::add_output_flags(*sub, f->sys, "data file (default '-': only the table, on stdout)");
   return {sub, [f]() {
             const pipeline::RunSpec spec{f->sys.system, f->sys.assignments(), f->sys.initial_conditions()};
             pipeline::validate(spec);

@@ -17,7 +17,7 @@ cli::Subcommand add_orbit(CLI::App& app) {
   auto f = std::make_shared<Flags>();
   auto* sub = app.add_subcommand("orbit", "iterate a map from initial conditions and write the orbit");
   sub->footer("Example: tapdyn orbit --system henon --transient 100 --record 10000 -o henon.dat --plot henon.png\n"
-              "Columns: ic, n (iteration count), the state variables. Exit 1 if an orbit escapes.");
+              "Columns: ic, n (iteration count), the state variables. Exit 1 if an orbit escapes or becomes non-finite.");
   cli::add_system_flags(*sub, f->sys);
   cli::bind_fields(*sub, f->opt);
   cli::add_output_flags(*sub, f->sys, "orbit file");

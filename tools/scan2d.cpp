@@ -26,8 +26,8 @@ cli::Subcommand add_scan2d(CLI::App& app) {
   cli::bind_fields(*sub, f->config.orbit);
   cli::bind_option(*sub, "lyapunov_iterations", f->config.lyap.iterations, "iterations of the exponent, from the orbit's end");
   cli::bind_option(*sub, "lyapunov_transient", f->config.lyap.transient, "tangent-vector alignment before averaging");
-  sub->add_option("--shard", f->shard, "compute only slice K of N (join with 'tapdyn merge')")->default_str("1/1");
-  sub->add_option("--status", f->status, "also write every cell's status, period and iterations")->type_name("FILE");
+  sub->add_option("--shard", f->shard, "compute only slice K of N (join with 'tapdyn merge')")->default_str("1/1")->type_name("K/N");
+  sub->add_option("--status", f->status, "also write every cell's status, period and iterations (not merged by 'tapdyn merge')")->type_name("FILE");
   cli::add_output_flags(*sub, f->sys, "scan file");
   cli::add_thread_flag(*sub, f->sys);
   return {sub, [f]() {

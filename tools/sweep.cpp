@@ -31,7 +31,7 @@ cli::Subcommand add_sweep(CLI::App& app) {
   cli::bind_fields(*sub, f->config.orbit);
   cli::bind_option(*sub, "random_ics", f->config.random_ics, "extra random initial conditions per value (catalogue box)");
   cli::bind_option(*sub, "seed", f->seed, "seed of the random initial conditions");
-  sub->add_flag("--lyapunov", f->config.lyapunov, "add the largest Lyapunov exponent and its standard error");
+  sub->add_flag("--lyapunov", f->config.lyapunov, "add the leading Lyapunov exponent(s) (see --exponents) and standard errors");
   cli::bind_option(*sub, "lyapunov_iterations", f->config.lyap.iterations, "iterations of the exponent, from the orbit's end");
   cli::bind_option(*sub, "lyapunov_transient", f->config.lyap.transient, "tangent-vector alignment before averaging");
   cli::bind_option(*sub, "exponents", f->config.lyap.exponents, "number of exponents with --lyapunov (0: all)");

@@ -118,6 +118,24 @@ TEST_CASE("com-map: the tap-window fixed point ends in a border collision", "[ph
   CHECK(located(res, EventType::fold).empty());
 }
 
+TEST_CASE("exact bouncing ball: period-1 flip at the closed-form Gamma", "[physics]") {
+  // Period-1 bouncing (V = π, flight 2π) flips at Γ² = (π(1−e)/(1+e))² + (2(1+e²)/(1+e)²)²
+  // (trace of the exact map's Jacobian = −(1 + det), det = e²; Luck & Mehta, PRE 48, 3988
+  // (1993)). Independent of the map's root solve and implicit-differentiation Jacobian.
+  for (double e : {0.5, 0.8}) {
+    CAPTURE(e);
+    const auto fam = [e](double g) { return BouncingBallMap{.big_gamma = g, .e = e}; };
+    const double g_sn = pi * (1 - e) / (1 + e);
+    const double g_pd = std::sqrt(g_sn * g_sn + std::pow(2 * (1 + e * e) / ((1 + e) * (1 + e)), 2));
+    const double g0 = 0.5 * (g_sn + g_pd);
+    const BouncingBallMap::State x0(std::acos(g_sn / g0), pi);
+    const auto res = continue_orbit(fam, x0, g0, g0, 1.2 * g_pd);
+    const auto pd = located(res, EventType::flip);
+    REQUIRE(pd.size() == 1);
+    CHECK_THAT(pd[0], WithinAbs(g_pd, 1e-8));
+  }
+}
+
 TEST_CASE("continuation: bad intervals and options are rejected", "[unit]") {
   const auto fam = [](double r) { return LogisticMap{.r = r}; };
   CHECK_THROWS_AS(continue_orbit(fam, LogisticMap::State(0.6), 2.8, 3.0, 2.0), InvalidArgument);

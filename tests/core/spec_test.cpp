@@ -3,6 +3,9 @@
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/spec.hpp"
 
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+
 using namespace tapdyn;
 
 TEST_CASE("parameter ranges: grid values hit both ends exactly", "[unit]") {
@@ -11,14 +14,14 @@ TEST_CASE("parameter ranges: grid values hit both ends exactly", "[unit]") {
   CHECK(r.count == 2000);
   CHECK(r.value(0) == 0.1);
   CHECK(r.value(1999) == 60.0);
-  CHECK(r.value(1000) == Approx(0.1 + 1000 * (59.9 / 1999)).epsilon(1e-15));
+  CHECK_THAT(r.value(1000), WithinRel(0.1 + 1000 * (59.9 / 1999), 1e-15));
   // Decimal grids come out as typed (the weighted form rounds once more kindly than from + k·step).
   const ParamRange d = parse_param_range("r=2.8:3.5:8", "--param");
   CHECK(d.value(3) == 3.1);
   for (long long i = 1; i < r.count; ++i) CHECK(r.value(i) > r.value(i - 1));  // monotone
   const ParamRange g = parse_param_range("k=1:100:3:log", "--param");
   CHECK(g.scale == GridScale::log);
-  CHECK(g.value(1) == Approx(10.0).epsilon(1e-14));  // geometric midpoint
+  CHECK_THAT(g.value(1), WithinRel(10.0, 1e-14));  // geometric midpoint
   CHECK(parse_param_range("r=3.2", "--param").count == 1);
 }
 

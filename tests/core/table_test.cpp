@@ -69,3 +69,13 @@ TEST_CASE("shell_join quotes only where needed", "[unit]") {
         "tapdyn sweep --param gamma=0:1:10");
   CHECK(shell_join(std::vector<std::string>{"a b", "it's"}) == "'a b' 'it'\\''s'");
 }
+
+TEST_CASE("AtomicFile writes devices in place instead of renaming over them", "[unit]") {
+  {
+    AtomicFile f("/dev/null");
+    f.write("# discarded\n");
+    f.commit();
+  }
+  CHECK(fs::is_character_file("/dev/null"));  // still the device, not a regular file
+  CHECK_NOTHROW(check_writable("/dev/null", "output file"));
+}

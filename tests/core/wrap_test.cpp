@@ -5,6 +5,9 @@
 #include "support/catch.hpp"
 #include "tapdyn/core/wrap.hpp"
 
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+
 using namespace tapdyn;
 
 TEST_CASE("wrap reduces into [0, P) and circle distances are symmetric", "[unit]") {
@@ -16,8 +19,8 @@ TEST_CASE("wrap reduces into [0, P) and circle distances are symmetric", "[unit]
     CHECK(w < p);
   }
   CHECK(wrap(-1e-17, p) < p);  // fmod(-tiny) + P rounds to P: must map to 0, not P
-  CHECK(circle_distance(0.01, p - 0.01, p) == Approx(0.02).epsilon(1e-12));
+  CHECK_THAT(circle_distance(0.01, p - 0.01, p), WithinRel(0.02, 1e-12));
   CHECK(circle_distance(1.0, 3.0, 0.0) == 2.0);
   const Eigen::Vector2d a(0.001, 5.0), b(p - 0.001, 5.0), per(p, 0.0);
-  CHECK(wrapped_distance(a, b, per) == Approx(0.002).epsilon(1e-9));
+  CHECK_THAT(wrapped_distance(a, b, per), WithinRel(0.002, 1e-9));
 }

@@ -8,6 +8,9 @@
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/dem/case.hpp"
 
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+
 using namespace tapdyn::dem;
 using tapdyn::testing::TempDir;
 using Catch::Matchers::Contains;
@@ -22,7 +25,7 @@ TEST_CASE("the paper's cases load and build", "[unit]") {
     const DemCase c = load_case(source(f));
     const DemSetup s = build(c);
     CHECK(s.params.n_spheres() == c.n_spheres);
-    CHECK(s.params.restitution() == Approx(c.restitution).epsilon(1e-15));
+    CHECK_THAT(s.params.restitution(), WithinRel(c.restitution, 1e-15));
     CHECK(s.y0.size() == static_cast<std::size_t>(c.n_spheres));
   }
   const DemCase c5 = load_case(source("data/cases/fig5.toml"));

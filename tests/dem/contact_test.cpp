@@ -22,12 +22,12 @@ TEST_CASE("Walton-Braun force law: loading, unloading, reloading, reset only at 
   CHECK(walton_braun_force(0.5, dm, k1, k2, omr) == 0.5);  // loading K1 δ
   CHECK(walton_braun_force(1.0, dm, k1, k2, omr) == 1.0);
   CHECK(dm == 1.0);
-  CHECK(walton_braun_force(0.9, dm, k1, k2, omr) == Approx(4.0 * (0.9 - 0.75)));  // unloading K2 (δ − δ0)
-  CHECK(walton_braun_force(0.8, dm, k1, k2, omr) == Approx(0.2));
+  CHECK_THAT(walton_braun_force(0.9, dm, k1, k2, omr), WithinRel(4.0 * (0.9 - 0.75), 1.2e-5));  // unloading K2 (δ − δ0)
+  CHECK_THAT(walton_braun_force(0.8, dm, k1, k2, omr), WithinRel(0.2, 1.2e-5));
   CHECK(walton_braun_force(0.6, dm, k1, k2, omr) == 0.0);  // below δ0: clipped at zero ...
   CHECK(dm == 1.0);                                         // ... but the memory is kept
-  CHECK(walton_braun_force(0.9, dm, k1, k2, omr) == Approx(0.6));  // reloading along K2
-  CHECK(walton_braun_force(1.2, dm, k1, k2, omr) == Approx(1.2));  // past δmax: back on K1
+  CHECK_THAT(walton_braun_force(0.9, dm, k1, k2, omr), WithinRel(0.6, 1.2e-5));  // reloading along K2
+  CHECK_THAT(walton_braun_force(1.2, dm, k1, k2, omr), WithinRel(1.2, 1.2e-5));  // past δmax: back on K1
   CHECK(walton_braun_force(0.0, dm, k1, k2, omr) == 0.0);
   CHECK(dm == 0.0);  // reset at δ <= 0
   CHECK(walton_braun_force(0.3, dm, k1, k2, omr) == 0.3);

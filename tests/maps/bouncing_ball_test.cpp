@@ -5,6 +5,9 @@
 #include "support/catch.hpp"
 #include "tapdyn/maps/bouncing_ball.hpp"
 
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+
 using tapdyn::maps::BouncingBallMap;
 constexpr double pi = std::numbers::pi;
 
@@ -36,8 +39,8 @@ TEST_CASE("bouncing ball: the period-1 orbit is a fixed point", "[physics]") {
     const double phi = std::acos(pi * n * (1 - m.e) / ((1 + m.e) * m.big_gamma));
     const auto y = m(BouncingBallMap::State(phi, pi * n));
     CAPTURE(n);
-    CHECK(y(0) == Approx(phi).epsilon(1e-12));  // Brent to 4ε relative on Δ = 2πn
-    CHECK(y(1) == Approx(pi * n).epsilon(1e-12));
+    CHECK_THAT(y(0), WithinRel(phi, 1e-12));  // Brent to 4ε relative on Δ = 2πn
+    CHECK_THAT(y(1), WithinRel(pi * n, 1e-12));
   }
 }
 

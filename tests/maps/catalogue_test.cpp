@@ -3,6 +3,9 @@
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/maps/catalogue.hpp"
 
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+
 using namespace tapdyn;
 using namespace tapdyn::maps;
 
@@ -49,8 +52,8 @@ TEST_CASE("com-map converts physical parameters", "[unit]") {
   const auto m = std::get<ComMap>(make_map("com-map", phys));
   const double omega = std::numbers::pi / 0.05;
   CHECK(m.rho == 0.9);
-  CHECK(m.period == Approx(2 * std::numbers::pi).epsilon(1e-15));  // P = ωT = (π/0.05)·0.1
-  CHECK(m.gamma == Approx(2 * omega * omega * 0.002 * 1.9 / (9.81 / 20)).epsilon(1e-15));
+  CHECK_THAT(m.period, WithinRel(2 * std::numbers::pi, 1e-15));  // P = ωT = (π/0.05)·0.1
+  CHECK_THAT(m.gamma, WithinRel(2 * omega * omega * 0.002 * 1.9 / (9.81 / 20), 1e-15));
   const std::vector<Assignment> mixed{{"a", 0.002}, {"gamma", 3.0}};
   CHECK_THROWS_WITH(make_map("com-map", mixed), Catch::Contains("cannot be combined"));
   const std::vector<Assignment> bad_n{{"N", 0}};

@@ -7,6 +7,9 @@
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/pipeline/sweep.hpp"
 
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+
 using namespace tapdyn;
 using namespace tapdyn::pipeline;
 using testing::TempDir;
@@ -35,7 +38,7 @@ TEST_CASE("scan2d of Henon: Sprott's exponent at (1.4, 0.3) and a fixed point at
     if (row[0] == 1.4 && row[1] == 0.3) {
       found = true;
       // 3e-3: Sprott's digits plus ~4σ of a 2e5-iteration estimate (σ ≈ 7e-4).
-      CHECK(row[3] == Approx(reference::henon_lambda1).margin(3e-3));
+      CHECK_THAT(row[3], WithinAbs(reference::henon_lambda1, 3e-3));
       CHECK(row[2] == 0);  // chaotic: no period
     }
     if (row[0] == 0.2) {

@@ -122,7 +122,7 @@ TEST_CASE("lyapunov -o writes lambda and stderr columns", "[unit]") {
   const auto r = run_tapdyn("lyapunov --system henon --iterations 1e4 --ic 0.1,0.1 --ic 0,0 -o '" + f + "'");
   REQUIRE(r.status == 0);
   const auto t = tapdyn::read_table_text(f);
-  CHECK(t.columns == std::vector<std::string>{"lambda_1", "lambda_2", "stderr_1", "stderr_2"});
+  CHECK(t.columns == std::vector<std::string>{"ic", "lambda_1", "lambda_2", "stderr_1", "stderr_2"});
   CHECK(tapdyn::read_table_rows(f).size() == 2);
   CHECK(r.out.find("Kaplan-Yorke") != std::string::npos);
 }

@@ -7,6 +7,9 @@
 #include "tapdyn/core/table.hpp"
 #include "tools/run.hpp"
 
+using Catch::Matchers::WithinAbs;
+using Catch::Matchers::WithinRel;
+
 using tapdyn::testing::run_tapdyn;
 using tapdyn::testing::TempDir;
 
@@ -27,7 +30,7 @@ TEST_CASE("golden: logistic orbit diagram on periodic windows", "[unit]") {
       // Periodic attractors only (r <= 3.52, away from the flips at 3 and 3.449): after 2000 iterations the points sit on the
       // cycle to round-off, so a platform's different rounding (FMA) stays ~1e-15; 1e-12
       // is an empirical margin (2026-12-13, x86-64 GCC 12).
-      CHECK(got[i][j] == Approx(want[i][j]).epsilon(1e-12).margin(1e-12));
+      CHECK_THAT(got[i][j], WithinRel(want[i][j], 1e-12) || WithinAbs(want[i][j], 1e-12));
     }
   }
 }
@@ -44,7 +47,7 @@ TEST_CASE("golden: Henon spectrum within its statistical error", "[unit]") {
     const auto pos = r.out.find(key);
     REQUIRE(pos != std::string::npos);
     const double lambda = std::stod(r.out.substr(pos + key.size()));
-    const double se = want[0][static_cast<std::size_t>(2 + i)];
-    CHECK(std::abs(lambda - want[0][static_cast<std::size_t>(i)]) <= 4 * std::sqrt(2.0) * se);
+    const double se = want[0][static_cast<std::size_t>(3 + i)];  // columns: ic, lambda_1..2, stderr_1..2
+    CHECK(std::abs(lambda - want[0][static_cast<std::size_t>(1 + i)]) <= 4 * std::sqrt(2.0) * se);
   }
 }

@@ -132,7 +132,7 @@ void add_output_flags(CLI::App& app, SystemFlags& f, const std::string& what) {
 }
 
 void add_thread_flag(CLI::App& app, SystemFlags& f) {
-  app.add_option("--threads", f.threads, "OpenMP threads (0: all cores); results do not depend on it")
+  app.add_option("--threads", f.threads, "OpenMP threads (0: OpenMP's default, OMP_NUM_THREADS or all cores); results do not depend on it")
       ->default_str("0")->type_name("N");
 }
 

@@ -71,6 +71,16 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
     return;
   }
   if (path_.empty()) throw IoError("output path is empty; give a file name or '-' for stdout");
+  std::error_code ec;
+  const auto st = std::filesystem::status(path_, ec);
+  if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
+    // A device or pipe (/dev/null, a FIFO): write to it directly. Renaming a temporary over
+    // it would replace the device node with a plain file.
+    direct_ = true;
+    file_ = std::fopen(path_.c_str(), "wb");
+    if (!file_) throw IoError("cannot write output file '" + path_ + "': " + std::strerror(errno));
+    return;
+  }
   tmp_ = path_ + ".tmp." + std::to_string(::getpid());
   file_ = std::fopen(tmp_.c_str(), "wb");
   if (!file_) {
@@ -98,6 +108,13 @@ void AtomicFile::commit() {
     std::fflush(stdout);
     return;
   }
+  if (direct_) {
+    const bool flushed = std::fflush(file_) == 0;
+    const bool closed = std::fclose(file_) == 0;
+    file_ = nullptr;
+    if (!flushed || !closed) throw IoError("write to '" + path_ + "' failed: " + std::strerror(errno));
+    return;
+  }
   const bool ok = std::fflush(file_) == 0 && ::fsync(::fileno(file_)) == 0;
   const int close_rc = std::fclose(file_);
   file_ = nullptr;
@@ -113,7 +130,7 @@ void AtomicFile::discard() {
   if (is_stdout() || !file_) return;
   std::fclose(file_);
   file_ = nullptr;
-  std::remove(tmp_.c_str());
+  if (!direct_) std::remove(tmp_.c_str());
 }
 
 void check_writable(const std::string& path, std::string_view what) {
@@ -128,6 +145,7 @@ void check_writable(const std::string& path, std::string_view what) {
   if (!fs::is_directory(dir, ec)) {
     throw IoError(std::string(what) + " '" + path + "': directory '" + dir.string() + "' does not exist");
   }
+  if (fs::exists(p, ec) && !fs::is_regular_file(p, ec) && !fs::is_directory(p, ec)) return;  // device or pipe
   if (fs::is_directory(p, ec)) {
     throw IoError(std::string(what) + " '" + path + "' is a directory; give a file name");
   }

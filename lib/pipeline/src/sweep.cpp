@@ -2,6 +2,7 @@
 #include "tapdyn/pipeline/sweep.hpp"
 
 #include <omp.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <charconv>
@@ -80,10 +81,20 @@ std::string join_numbers(const std::vector<double>& v) {
   return s;
 }
 
-void describe_system(const std::string& system, const std::vector<Assignment>& sets, Provenance& p) {
+/// System, --set values, and every resolved map parameter at the grid's first point (so a
+/// sweep over a physical parameter still records the derived map parameters there).
+void describe_system(const std::string& system, const std::vector<Assignment>& sets,
+                     const std::vector<const ParamRange*>& swept, Provenance& p) {
   const MapInfo& entry = maps::find_map(system);
   p.add("system", entry.name + " (" + entry.source + ")");
   for (const auto& s : sets) p.add("set " + s.name, s.value);
+  std::vector<Assignment> first = sets;
+  for (const ParamRange* r : swept) first.push_back({r->name, r->from});
+  for (const auto& a : maps::parameters(maps::make_map(system, first))) {
+    bool is_swept = false;
+    for (const ParamRange* r : swept) is_swept = is_swept || r->name == a.name;
+    if (!is_swept) p.add("parameter " + a.name + (swept.empty() ? "" : " (at the grid start)"), a.value);
+  }
 }
 
 template <class O>
@@ -222,7 +233,7 @@ Tally sweep_typed(const SweepConfig& c, const MapInfo& entry, AtomicFile& points
   const long long begin = c.shard.begin(size), end = c.shard.end(size);
   const long long n_local = end - begin;
   auto grid_index = [&](long long k) { return c.descending ? size - 1 - k : k; };
-  Progress progress("sweep " + c.param.name, n_local, show_progress);
+  Progress progress("sweep " + c.param.name, n_local, show_progress && ::isatty(STDERR_FILENO) == 1);
   Tally tally;
   const int nt = nthreads(c.threads);
   if (c.warm_start) {
@@ -333,7 +344,7 @@ SweepSummary run_sweep(const SweepConfig& c, Provenance base, AtomicFile& points
                        bool show_progress) {
   validate(c);
   const MapInfo& entry = maps::find_map(c.system);
-  describe_system(c.system, c.sets, base);
+  describe_system(c.system, c.sets, {&c.param}, base);
   base.add("param " + c.param.name, c.param.to_string() + " (" + std::string(to_string(c.param.scale)) +
                                         (c.descending ? ", descending" : ", ascending") + ")");
   for (std::size_t i = 0; i < c.ics.size(); ++i) base.add("ic " + std::to_string(i), join_numbers(c.ics[i]));
@@ -475,7 +486,7 @@ Tally scan_typed(const ScanConfig& c, const MapInfo& entry, AtomicFile& out, Ato
 SweepSummary run_scan2d(const ScanConfig& c, Provenance base, AtomicFile& out, AtomicFile* status) {
   validate(c);
   const MapInfo& entry = maps::find_map(c.system);
-  describe_system(c.system, c.sets, base);
+  describe_system(c.system, c.sets, {&c.param, &c.param2}, base);
   base.add("param " + c.param.name, c.param.to_string() + " (" + std::string(to_string(c.param.scale)) + ", outer)");
   base.add("param2 " + c.param2.name, c.param2.to_string() + " (" + std::string(to_string(c.param2.scale)) + ", inner)");
   base.add("ic", c.ic.empty() ? join_numbers(entry.default_ic) + " (default)" : join_numbers(c.ic));

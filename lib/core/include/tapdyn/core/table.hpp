@@ -34,7 +34,8 @@ std::string shell_join(const std::vector<std::string>& args);
 /// written to `<path>.tmp.<pid>` in the same directory and renamed, so an interrupted
 /// run never leaves a partial file. Path "-" writes to stdout (no temporary).
 /// The temporary is opened in the constructor, so an unwritable path fails before any
-/// computation starts (IoError naming the path and the system's reason).
+/// computation starts (IoError naming the path and the system's reason). An existing
+/// device or pipe (e.g. /dev/null) is written in place.
 class AtomicFile {
  public:
   explicit AtomicFile(std::string path);
@@ -55,6 +56,7 @@ class AtomicFile {
   std::string tmp_;
   std::FILE* file_ = nullptr;
   bool done_ = false;
+  bool direct_ = false;  ///< existing device or pipe: written in place, never renamed over
 };
 
 /// Checks that `path` could be created (its directory exists and is writable) without

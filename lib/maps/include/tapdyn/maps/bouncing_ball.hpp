@@ -21,7 +21,7 @@ namespace tapdyn::maps {
 /// Nonlinear Dynamics and Chaos (1992), ch. 4. See also: HolmesMap.
 struct BouncingBallMap {
   using State = Eigen::Vector2d;  ///< (φ impact phase in [0, 2π), V post-impact velocity in g/ω)
-  double big_gamma = 2.0;  ///< Γ = Aω²/g, normalised table acceleration (> 0)
+  double big_gamma = 1.3;  ///< Γ = Aω²/g, normalised table acceleration (> 0); default: period-1 bouncing is stable
   double e = 0.5;          ///< restitution coefficient, in (0, 1]
 
   State operator()(const State& x) const;
