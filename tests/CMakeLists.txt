@@ -38,3 +38,7 @@ target_compile_definitions(tapdyn_tools_tests PRIVATE
   TAPDYN_EXE="$<TARGET_FILE:tapdyn>"
   TAPDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(tapdyn_tools_tests tapdyn)
+tapdyn_add_tests(hamiltonian
+  SOURCES hamiltonian/systems_test.cpp hamiltonian/order_test.cpp hamiltonian/structure_test.cpp
+          hamiltonian/physics_test.cpp
+  LIBS tapdyn::hamiltonian OpenMP::OpenMP_CXX)
