@@ -32,7 +32,7 @@ tapdyn_add_tests(pipeline
   SOURCES pipeline/sweep_test.cpp pipeline/scan2d_test.cpp pipeline/merge_test.cpp
   LIBS tapdyn::pipeline)
 tapdyn_add_tests(tools
-  SOURCES tools/cli_test.cpp tools/golden_test.cpp
+  SOURCES tools/cli_test.cpp tools/golden_test.cpp tools/hamiltonian_cli_test.cpp
   LIBS tapdyn::core)
 target_compile_definitions(tapdyn_tools_tests PRIVATE
   TAPDYN_EXE="$<TARGET_FILE:tapdyn>"

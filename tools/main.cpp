@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   std::vector<tapdyn::cli::Subcommand> subs{
       tapdyn::tools::add_systems(app), tapdyn::tools::add_orbit(app),  tapdyn::tools::add_sweep(app),
       tapdyn::tools::add_lyapunov(app), tapdyn::tools::add_scan2d(app), tapdyn::tools::add_merge(app),
+      tapdyn::tools::add_hamiltonian(app), tapdyn::tools::add_invariants(app),
   };
   return tapdyn::cli::run_main(app, subs, argc, argv);
 }

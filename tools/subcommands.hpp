@@ -10,4 +10,6 @@ cli::Subcommand add_sweep(CLI::App& app);
 cli::Subcommand add_lyapunov(CLI::App& app);
 cli::Subcommand add_scan2d(CLI::App& app);
 cli::Subcommand add_merge(CLI::App& app);
+cli::Subcommand add_hamiltonian(CLI::App& app);
+cli::Subcommand add_invariants(CLI::App& app);
 }  // namespace tapdyn::tools

@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: MIT
+// tapdyn hamiltonian and tapdyn invariants as a user meets them.
+#include <filesystem>
+
+#include "pipeline/support.hpp"
+#include "support/catch.hpp"
+#include "tapdyn/core/table.hpp"
+#include "tools/run.hpp"
+
+using tapdyn::testing::run_tapdyn;
+using tapdyn::testing::TempDir;
+namespace fs = std::filesystem;
+
+TEST_CASE("hamiltonian and invariants have --help, exiting 0", "[unit]") {
+  for (const char* sub : {"hamiltonian", "invariants"}) {
+    CAPTURE(sub);
+    const auto r = run_tapdyn(std::string(sub) + " --help");
+    CHECK(r.status == 0);
+    CHECK(r.out.find("--scheme") != std::string::npos);
+    CHECK(r.out.find("Example") != std::string::npos);
+  }
+}
+
+TEST_CASE("hamiltonian: bad input is one line, exit 2, no file", "[unit]") {
+  TempDir d("ham_bad");
+  const std::string out = d.file("out.tsv");
+  const std::string bad_case = d.file("bad.toml");
+  {
+    std::ofstream f(bad_case);
+    f << "system = \"vortices\"\ngamma = [1.0, 1.0]\nx = [0.0, 0.0]\ny = [1.0, 1.0]\n";
+  }
+  struct Case {
+    std::string args, says;
+  };
+  const Case cases[] = {
+      {"hamiltonian --system fluid", "unknown system 'fluid'"},
+      {"hamiltonian --scheme verlet", "unknown scheme 'verlet' for system vortices"},
+      {"hamiltonian --system magnets --scheme pair", "unknown scheme 'pair' for system magnets"},
+      {"hamiltonian --dt 0", "dt = 0"},
+      {"hamiltonian --steps 0", "steps = 0"},
+      {"hamiltonian --config ngon:0", "ngon:0"},
+      {"hamiltonian --config hexagon", "known: ngon:N, random:N, collapse"},
+      {"hamiltonian --case " + bad_case, "vortices 0 and 1 coincide"},
+      {"hamiltonian --case " + d.file("missing.toml"), "missing.toml"},
+      {"hamiltonian --system magnets --space-dimension 4", "space_dimension = 4"},
+      {"hamiltonian --system bec --radius -1", "radius = -1"},
+      {"invariants --tolerance 0", "tolerance = 0"},
+      {"hamiltonian --bogus", "bogus"},
+  };
+  for (const auto& c : cases) {
+    CAPTURE(c.args);
+    const auto r = run_tapdyn(c.args + " -o '" + out + "'");
+    CAPTURE(r.err);
+    CHECK(r.status == 2);
+    CHECK(r.err_lines() == 1);
+    CHECK(r.err.find(c.says) != std::string::npos);
+    CHECK_FALSE(fs::exists(out));
+  }
+}
+
+TEST_CASE("hamiltonian writes the trajectory with provenance and invariants", "[unit]") {
+  TempDir d("ham_run");
+  const std::string out = d.file("run.tsv");
+  const auto r = run_tapdyn("hamiltonian --system vortices --scheme pair-yoshida4 --config collapse --dt 1e-3 --steps 200 "
+                            "--record-every 50 -o '" + out + "'");
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  const auto t = tapdyn::read_table_text(out);
+  REQUIRE(t.columns.size() == 11);
+  CHECK(t.columns[1] == "H");
+  CHECK(t.columns[4] == "I");
+  const auto rows = tapdyn::read_table_rows(out);
+  REQUIRE(rows.size() == 5);
+  CHECK_THAT(rows.back()[0], Catch::Matchers::WithinAbs(0.2, 1e-15));
+  // The pair splitting conserves the angular impulse to round-off (I = 1 here).
+  CHECK_THAT(rows.back()[4], Catch::Matchers::WithinAbs(1.0, 1e-13));
+  bool has_scheme = false;
+  for (const auto& h : t.header) has_scheme = has_scheme || h.find("scheme = pair-yoshida4") != std::string::npos;
+  CHECK(has_scheme);
+}
+
+TEST_CASE("invariants prints PASS or FAIL and exits 1 on FAIL", "[unit]") {
+  TempDir d("ham_inv");
+  const std::string out = d.file("inv.tsv");
+  const std::string base = "invariants --system vortices --config random:4 --seed 3 --dt 1e-3 --steps 100 ";
+  const auto pass = run_tapdyn(base + "--scheme gauss6 --tolerance 1e-6 -o '" + out + "'");
+  CAPTURE(pass.out, pass.err);
+  CHECK(pass.status == 0);
+  CHECK(pass.out.find("PASS") != std::string::npos);
+  CHECK(pass.out.find("max |dH/H| over [0, 10T]") != std::string::npos);
+  CHECK(tapdyn::read_table_rows(out).size() == 1001);
+  const auto fail = run_tapdyn("invariants --system vortices --config random:4 --seed 3 --dt 0.05 --steps 100 --scheme rk4 --tolerance 1e-14");
+  CHECK(fail.status == 1);
+  CHECK(fail.out.find("FAIL") != std::string::npos);
+}

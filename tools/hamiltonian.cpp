@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: MIT
+// tapdyn hamiltonian: integrate point vortices, point magnets or BEC vortices; write the
+// trajectory and the invariants.
+#include <memory>
+
+#include "hamiltonian_flags.hpp"
+#include "subcommands.hpp"
+
+namespace tapdyn::tools {
+
+cli::Subcommand add_hamiltonian(CLI::App& app) {
+  auto f = std::make_shared<HamiltonianFlags>();
+  auto* sub = app.add_subcommand("hamiltonian", "Integrate a Hamiltonian particle system with a structure-preserving scheme");
+  sub->footer("Example: tapdyn hamiltonian --system vortices --scheme gauss4 --config collapse --dt 1e-3 --steps 1000 -o run.tsv\n"
+              "Writes t, H, the impulses and the state every --record-every steps. Exit 1 if the run fails\n"
+              "(coincident particles, a solver that does not converge); the file then holds the steps before it.");
+  add_hamiltonian_flags(*sub, *f);
+  cli::add_output_flags(*sub, f->out, "trajectory file");
+  return {sub, [f, sub]() {
+            note_given(*sub, *f);
+            const auto config = hamiltonian::resolve(f->run);
+            cli::check_outputs(f->out);
+            AtomicFile out(f->out.output);
+            const auto result = hamiltonian::run(config);
+            hamiltonian::write_trajectory(result, Provenance{"hamiltonian", cli::command_line(), {}, {}}, out);
+            out.commit();
+            if (!out.is_stdout()) cli::inform("hamiltonian", "wrote " + f->out.output);
+            if (result.result.status != Status::ok) {
+              cli::inform("hamiltonian", std::string(to_string(result.result.status)) + ": " + result.result.message);
+              return cli::exit_failure;
+            }
+            if (!f->out.plot.empty()) {
+              hamiltonian::plot_trajectory(f->out.output, f->out.plot, result);
+              cli::inform("hamiltonian", "wrote " + f->out.plot);
+            }
+            return cli::exit_ok;
+          }};
+}
+
+}  // namespace tapdyn::tools
