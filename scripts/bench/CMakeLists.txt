@@ -13,3 +13,7 @@ find_package(benchmark 1.7 REQUIRED)
 add_executable(tapdyn_micro_bench micro_bench.cpp)
 target_link_libraries(tapdyn_micro_bench PRIVATE tapdyn::analysis tapdyn::maps benchmark::benchmark_main
                                                  tapdyn::warnings)
+
+# Point-vortex interaction sum against a hand-written loop, and time per step (docs/performance.md).
+add_executable(hamiltonian_bench hamiltonian_bench.cpp)
+target_link_libraries(hamiltonian_bench PRIVATE tapdyn::hamiltonian OpenMP::OpenMP_CXX tapdyn::warnings)

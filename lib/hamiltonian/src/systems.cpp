@@ -14,12 +14,13 @@ namespace {
 // Below this many particles the OpenMP fork costs more than the O(N²) sum saves.
 constexpr int parallel_threshold = 128;
 
-// ż_k = i c Σ_{j≠k} γ_j (z_k − z_j)/|z_k − z_j|², written into dz (interleaved x, y).
-// Each k is summed by one thread over j in increasing order: thread-count independent.
-void vortex_velocity(const std::vector<double>& gamma, double c, const double* z, double* dz) {
+// ż_k = i c Σ_{j≠k} γ_j (z_k − z_j)/|z_k − z_j|² for k in [k0, k1), written into dz
+// (interleaved x, y). Each k is summed over j in increasing order by whichever thread owns it,
+// so the result does not depend on the thread count.
+inline void vortex_velocity_rows(const std::vector<double>& gamma, double c, const double* z, double* dz, int k0,
+                                 int k1) {
   const int n = static_cast<int>(gamma.size());
-#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
-  for (int k = 0; k < n; ++k) {
+  for (int k = k0; k < k1; ++k) {
     const double xk = z[2 * k], yk = z[2 * k + 1];
     double u = 0.0, v = 0.0;
     for (int j = 0; j < n; ++j) {
@@ -32,6 +33,17 @@ void vortex_velocity(const std::vector<double>& gamma, double c, const double* z
     dz[2 * k] = c * u;
     dz[2 * k + 1] = c * v;
   }
+}
+
+void vortex_velocity(const std::vector<double>& gamma, double c, const double* z, double* dz) {
+  const int n = static_cast<int>(gamma.size());
+  // Below the threshold even an `if(false)` parallel region costs ~1 µs: call the loop directly.
+  if (n < parallel_threshold) {
+    vortex_velocity_rows(gamma, c, z, dz, 0, n);
+    return;
+  }
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < n; ++k) vortex_velocity_rows(gamma, c, z, dz, k, k + 1);
 }
 
 // −c Σ_{j<k} γ_j γ_k log|z_j − z_k|: per-k partial sums, then a serial fixed-order total.
@@ -91,22 +103,29 @@ void PointMagnets::acceleration(const Eigen::Ref<const Eigen::VectorXd>& q, Eige
   const int n = n_particles(), d = space_dimension;
   const double* x = q.data();
   double* out = a.data();
-#pragma omp parallel for schedule(static) if (n >= parallel_threshold)
-  for (int k = 0; k < n; ++k) {
-    double acc[3] = {0.0, 0.0, 0.0};
-    for (int j = 0; j < n; ++j) {
-      if (j == k) continue;
-      double dx[3] = {0.0, 0.0, 0.0}, r2 = 0.0;
-      for (int c = 0; c < d; ++c) {
-        dx[c] = x[k * d + c] - x[j * d + c];
-        r2 += dx[c] * dx[c];
+  auto rows = [&](int k0, int k1) {
+    for (int k = k0; k < k1; ++k) {
+      double acc[3] = {0.0, 0.0, 0.0};
+      for (int j = 0; j < n; ++j) {
+        if (j == k) continue;
+        double dx[3] = {0.0, 0.0, 0.0}, r2 = 0.0;
+        for (int c = 0; c < d; ++c) {
+          dx[c] = x[k * d + c] - x[j * d + c];
+          r2 += dx[c] * dx[c];
+        }
+        const double w = gamma[static_cast<std::size_t>(j)] / r2;
+        for (int c = 0; c < d; ++c) acc[c] += w * dx[c];
       }
-      const double w = gamma[static_cast<std::size_t>(j)] / r2;
-      for (int c = 0; c < d; ++c) acc[c] += w * dx[c];
+      const double t = trap / gamma[static_cast<std::size_t>(k)];
+      for (int c = 0; c < d; ++c) out[k * d + c] = acc[c] - t * x[k * d + c];
     }
-    const double t = trap / gamma[static_cast<std::size_t>(k)];
-    for (int c = 0; c < d; ++c) out[k * d + c] = acc[c] - t * x[k * d + c];
+  };
+  if (n < parallel_threshold) {
+    rows(0, n);
+    return;
   }
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < n; ++k) rows(k, k + 1);
 }
 
 void PointMagnets::operator()(const State& s, State& dsdt, double) const {
