@@ -5,6 +5,7 @@
 /// state_type, value_type, deriv_type, time_type, order_type, stepper_category,
 /// order(), do_step(sys, x, t, dt)).
 #include <Eigen/Core>
+#include <concepts>
 #include <boost/numeric/odeint/stepper/stepper_categories.hpp>
 
 namespace tapdyn::hamiltonian {
