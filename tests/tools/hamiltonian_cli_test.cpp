@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: MIT
 // tapdyn hamiltonian and tapdyn invariants as a user meets them.
+#include <cmath>
+#include <complex>
 #include <filesystem>
 
 #include "pipeline/support.hpp"
 #include "support/catch.hpp"
+#include "tapdyn/core/gnuplot.hpp"
 #include "tapdyn/core/table.hpp"
 #include "tools/run.hpp"
 
@@ -92,4 +95,65 @@ TEST_CASE("invariants prints PASS or FAIL and exits 1 on FAIL", "[unit]") {
   const auto fail = run_tapdyn("invariants --system vortices --config random:4 --seed 3 --dt 0.05 --steps 100 --scheme rk4 --tolerance 1e-14");
   CHECK(fail.status == 1);
   CHECK(fail.out.find("FAIL") != std::string::npos);
+}
+
+TEST_CASE("the collapse case file reproduces Aref's closed form", "[unit]") {
+  TempDir d("ham_case");
+  const std::string out = d.file("collapse.tsv");
+  const auto r = run_tapdyn("hamiltonian --case '" + std::string(TAPDYN_SOURCE_DIR) +
+                            "/data/cases/vortex_collapse.toml' --record-every 1909 -o '" + out + "'");
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  const auto rows = tapdyn::read_table_rows(out);
+  REQUIRE(rows.size() == 2);
+  const auto& last = rows.back();
+  const double t = last[0];
+  CHECK_THAT(t, Catch::Matchers::WithinAbs(1.909, 1e-12));
+  // Closed form z_k(t) = Z + (z_k(0) − Z)(1 − t/τ)^{−λτ}; λ from ż_k(0) = λ(z_k(0) − Z), which for
+  // this triple is the same for every vortex: vortex 1 gives it.
+  using C = std::complex<double>;
+  const C z0[3] = {C(-1, 0), C(1, 0), C(1, std::sqrt(2.0))};
+  const double g[3] = {2, 2, -1};
+  const C centre = (2.0 * z0[0] + 2.0 * z0[1] - z0[2]) / 3.0;
+  C v0 = 0;
+  for (int j = 1; j < 3; ++j) v0 += C(0, 1) * g[j] / std::conj(z0[0] - z0[j]);
+  const C lambda = v0 / (z0[0] - centre);
+  const double tau = -1.0 / (2.0 * lambda.real());
+  const C f = std::exp(-lambda * tau * std::log(1.0 - t / tau));
+  for (int k = 0; k < 3; ++k) {
+    const C zk = centre + (z0[k] - centre) * f;
+    CAPTURE(k);
+    // gauss6 at dt = 1e-3 to 0.9τ: measured error 3.6e-15 (2026-12-13, GCC 12 x86-64), i.e. at
+    // round-off; bound 1e-12 (empirical, leaves room for other platforms' rounding).
+    CHECK_THAT(last[5 + 2 * k], Catch::Matchers::WithinAbs(zk.real(), 1e-12));
+    CHECK_THAT(last[6 + 2 * k], Catch::Matchers::WithinAbs(zk.imag(), 1e-12));
+  }
+}
+
+TEST_CASE("random:N is reproducible from its seed; the BEC case passes its invariant check", "[unit]") {
+  TempDir d("ham_seed");
+  const std::string a = d.file("a.tsv"), b = d.file("b.tsv"), c = d.file("c.tsv");
+  const std::string args = "hamiltonian --config random:6 --scheme pair --dt 1e-3 --steps 10 --record-every 10 ";
+  REQUIRE(run_tapdyn(args + "--seed 5 -o '" + a + "'").status == 0);
+  REQUIRE(run_tapdyn(args + "--seed 5 -o '" + b + "'").status == 0);
+  REQUIRE(run_tapdyn(args + "--seed 6 -o '" + c + "'").status == 0);
+  CHECK(tapdyn::read_table_rows(a) == tapdyn::read_table_rows(b));
+  CHECK(tapdyn::read_table_rows(a) != tapdyn::read_table_rows(c));
+  const auto r = run_tapdyn("invariants --case '" + std::string(TAPDYN_SOURCE_DIR) +
+                            "/data/cases/bec_vortex_dipole.toml' --steps 200 --tolerance 1e-8");
+  CAPTURE(r.out, r.err);
+  CHECK(r.status == 0);
+  CHECK(r.out.find("PASS") != std::string::npos);
+  CHECK(r.out.find("linear impulse") == std::string::npos);  // not conserved in the trap: not checked
+}
+
+TEST_CASE("--plot draws the trajectory picture", "[unit]") {
+  if (!tapdyn::gnuplot_available()) return;  // the picture needs gnuplot; its absence is tested in cli_test
+  TempDir d("ham_plot");
+  const std::string out = d.file("run.tsv"), png = d.file("run.png");
+  const auto r = run_tapdyn("hamiltonian --config ngon:5 --dt 1e-2 --steps 100 -o '" + out + "' --plot '" + png + "'");
+  CAPTURE(r.err);
+  CHECK(r.status == 0);
+  CHECK(fs::exists(png));
+  CHECK(fs::file_size(png) > 1000);
 }
