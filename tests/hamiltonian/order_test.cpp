@@ -112,6 +112,8 @@ TEST_CASE("every separable scheme has its order on a rotating magnet triple in t
       {"yoshida8", 8, runner(m, Composition<DriftKick>{CM::yoshida8}, z0, t_end)},
       {"kahan-li8", 8, runner(m, Composition<DriftKick>{CM::kahan_li8}, z0, t_end)},
       {"pefrl", 4, runner(m, DriftKick{pefrl_coefficients()}, z0, t_end)},
+      // Blanes–Moan S6: six stages, order 4 (the reference table's "S6" counts stages).
+      {"blanes-moan-s6", 4, runner(m, DriftKick{blanes_moan_s6_coefficients()}, z0, t_end)},
       {"odeint mclachlan", 4, runner(m, McLachlanRkn{}, z0, t_end)},
       {"gauss2", 4, runner(m, GaussLegendre<2>{}, z0, t_end)},
       {"rk4", 4, runner(m, RungeKutta4{}, z0, t_end)},

@@ -78,6 +78,7 @@ TEST_CASE("every symplectic scheme satisfies MᵀΩM = Ω and RK4 does not", "[c
   const double h = 0.1;
   CHECK(symplectic_defect(m, [] { return DriftKick{}; }, zm, h) <= symplectic_tolerance);
   CHECK(symplectic_defect(m, [] { return DriftKick{pefrl_coefficients()}; }, zm, h) <= symplectic_tolerance);
+  CHECK(symplectic_defect(m, [] { return DriftKick{blanes_moan_s6_coefficients()}; }, zm, h) <= symplectic_tolerance);
   CHECK(symplectic_defect(m, [] { return Composition<DriftKick>{CM::kahan_li8}; }, zm, h) <= symplectic_tolerance);
   CHECK(symplectic_defect(m, [] { return McLachlanRkn{}; }, zm, h) <= symplectic_tolerance);
   CHECK(symplectic_defect(m, [] { return GaussLegendre<3>{}; }, zm, h) <= symplectic_tolerance);
@@ -100,6 +101,7 @@ TEST_CASE("symmetric schemes return to the start when h -> -h", "[conformance]")
   const auto m = magnets();
   CHECK(round_trip(m, DriftKick{}, magnet_state(), 0.05, n) <= reversibility_tolerance);
   CHECK(round_trip(m, DriftKick{pefrl_coefficients()}, magnet_state(), 0.05, n) <= reversibility_tolerance);
+  CHECK(round_trip(m, DriftKick{blanes_moan_s6_coefficients()}, magnet_state(), 0.05, n) <= reversibility_tolerance);
   CHECK(round_trip(m, Composition<DriftKick>{CM::yoshida8}, magnet_state(), 0.05, n) <= reversibility_tolerance);
 }
 

@@ -86,4 +86,14 @@ DriftKickCoefficients pefrl_coefficients() {
           4};
 }
 
+DriftKickCoefficients blanes_moan_s6_coefficients() {
+  // Blanes & Moan (2002), Table 3: the Runge-Kutta-Nystrom method SRKN_6^b, six stages, order 4,
+  // sequence B(b1) A(a1) B(b2) A(a2) B(b3) A(a3) B(b4) A(a3) B(b3) A(a2) B(b2) A(a1) B(b1)
+  // (B: kick, A: drift). The observed order in tests/hamiltonian/order_test.cpp is 4.00.
+  const double b1 = 0.0792036964311957, b2 = 0.353172906049774, b3 = -0.0420650803577195;
+  const double b4 = 1.0 - 2.0 * (b1 + b2 + b3);
+  const double a1 = 0.209515106613362, a2 = -0.143851773179818, a3 = 0.5 - a1 - a2;
+  return {{b1, b2, b3, b4, b3, b2, b1}, {a1, a2, a3, a3, a2, a1}, 4};
+}
+
 }  // namespace tapdyn::hamiltonian

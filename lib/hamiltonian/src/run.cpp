@@ -82,6 +82,10 @@ IntegrateResult dispatch(const Sys& s, const std::string& name, const Eigen::Vec
       info = {4, true, "I. P. Omelyan, I. M. Mryglod, R. Folk, Comput. Phys. Commun. 146, 188 (2002)"};
       return go(s, DriftKick{pefrl_coefficients()}, z0, o);
     }
+    if (name == "blanes-moan-s6") {
+      info = {4, true, "S. Blanes, P. C. Moan, J. Comput. Appl. Math. 142, 313 (2002)"};
+      return go(s, DriftKick{blanes_moan_s6_coefficients()}, z0, o);
+    }
     if (name == "mclachlan") {
       info = {4, true, "R. I. McLachlan, SIAM J. Sci. Comput. 16, 151 (1995) (Boost.Odeint symplectic_rkn_sb3a_mclachlan)"};
       return go(s, McLachlanRkn{}, z0, o);
@@ -232,7 +236,7 @@ double norm3(const std::array<double, 3>& a, const std::array<double, 3>& b) {
 std::vector<std::string> scheme_names(const std::string& system) {
   std::vector<std::string> v = general_schemes();
   if (system == "magnets") {
-    for (const char* s : {"verlet", "pefrl", "mclachlan"}) v.emplace_back(s);
+    for (const char* s : {"verlet", "pefrl", "blanes-moan-s6", "mclachlan"}) v.emplace_back(s);
     for (CM m : compositions) v.push_back("verlet-" + std::string(to_string(m)));
   } else {
     v.emplace_back("pair");
