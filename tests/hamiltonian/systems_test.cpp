@@ -134,3 +134,17 @@ TEST_CASE("interaction sums do not depend on the number of threads", "[unit]") {
   CHECK(f1 == f2);  // bit-reproducibility: each element is summed by one thread in a fixed order
   CHECK(h1 == h2);
 }
+
+TEST_CASE("a whole Gauss-Legendre run does not depend on the number of threads", "[unit]") {
+  const auto c = random_vortices(300, 11);  // above the OpenMP threshold of 128 particles
+  const PointVortices v{c.gamma, false};
+  auto run = [&](int threads) {
+    omp_set_num_threads(threads);
+    GaussLegendre<2> gl;
+    Eigen::VectorXd z = c.z;
+    for (int i = 0; i < 5; ++i) gl.do_step(v, z, 0.0, 1e-4);
+    return z;
+  };
+  const Eigen::VectorXd a = run(1), b = run(2);
+  CHECK(a == b);
+}

@@ -48,3 +48,21 @@ TEST_CASE("golden: Henon spectrum within its statistical error", "[unit]") {
     CHECK(std::abs(lambda - want[0][static_cast<std::size_t>(i)]) <= 4 * std::sqrt(2.0) * se);
   }
 }
+
+TEST_CASE("golden: three-vortex collapse with Gauss-Legendre s = 3", "[unit]") {
+  TempDir d("golden_ham");
+  const std::string f = d.file("h.tsv");
+  const auto r = run_tapdyn("hamiltonian --system vortices --scheme gauss6 --config collapse --dt 1e-2 --steps 100 "
+                            "--record-every 20 -o '" + f + "'");
+  REQUIRE(r.status == 0);
+  const auto got = tapdyn::read_table_rows(f), want = tapdyn::read_table_rows(golden("hamiltonian_collapse.tsv"));
+  REQUIRE(got.size() == want.size());
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    REQUIRE(got[i].size() == want[i].size());
+    for (std::size_t j = 0; j < got[i].size(); ++j) {
+      // A regular (non-chaotic) trajectory to t = 1 with the stage equations solved to round-off:
+      // other rounding (FMA, libm) moves it by ~1e-15; 1e-12 is an empirical margin (2026-12-13).
+      CHECK(got[i][j] == Approx(want[i][j]).epsilon(1e-12).margin(1e-12));
+    }
+  }
+}
