@@ -404,9 +404,9 @@ InvariantErrors invariant_errors(const RunOutput& o) {
 
 InvariantSummary summarise(const RunOutput& o, const InvariantErrors& e, double tolerance) {
   InvariantSummary s;
-  // T is a tenth of the recorded run ([0, 10T] in all).
-  const double t1 = e.t.empty() ? 0.0 : 0.1 * e.t.back();
-  (void)o;
+  // The configured run is [0, 10T]; T from the configuration, so a run that failed early
+  // still has the right [0, T] window.
+  const double t1 = 0.1 * static_cast<double>(o.config.integrate.steps) * o.config.integrate.dt;
   double st = 0, se = 0, stt = 0, ste = 0;
   for (std::size_t i = 0; i < e.t.size(); ++i) {
     const double a = std::abs(e.energy[i]);

@@ -59,7 +59,7 @@ struct InvariantErrors {
 };
 InvariantErrors invariant_errors(const RunOutput& out);
 
-/// Summary of `tapdyn invariants`: the recorded run is [0, 10T] (T = a tenth of its length).
+/// Summary of `tapdyn invariants`: the configured run is [0, 10T], T = steps·dt/10.
 struct InvariantSummary {
   double max_energy_T = 0.0;     ///< max |ΔH/H| over [0, T]
   double max_energy_10T = 0.0;   ///< max |ΔH/H| over [0, 10T]
