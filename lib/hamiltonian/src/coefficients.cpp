@@ -35,7 +35,7 @@ std::vector<double> composition_weights(CompositionMethod m) {
       // Yoshida (1990) Table 1, solution A: w3, w2, w1 (outermost first); w0 = 1 − 2Σ.
       return palindrome({0.78451361047755726382, 0.23557321335935813368, -1.17767998417887100695});
     case CompositionMethod::kahan_li6:
-      // Kahan & Li (1997), s = 9; 20 digits as printed in HLW (2006) Sec. V.3.2, eq. (3.12).
+      // Kahan & Li (1997), s = 9; 20 digits as printed in HLW (2006), Sec. V.3.2.
       return palindrome({0.39216144400731413928, 0.33259913678935943860, -0.70624617255763935981,
                          0.08221359629355080023});
     case CompositionMethod::yoshida8:
@@ -43,7 +43,7 @@ std::vector<double> composition_weights(CompositionMethod m) {
       return palindrome({0.914844246229740, 0.253693336566229, -1.44485223686048, -0.158240635368243,
                          1.93813913762276, -1.96061023297549, 0.102799849391985});
     case CompositionMethod::kahan_li8:
-      // Kahan & Li (1997), s = 17; as printed in HLW (2006) Sec. V.3.2, eq. (3.14).
+      // Kahan & Li (1997), s = 17; as printed in HLW (2006), Sec. V.3.2.
       return palindrome({0.13020248308889008088, 0.56116298177510838456, -0.38947496264484728641,
                          0.15884190655515560090, -0.39590389413323757734, 0.18453964097831570709,
                          0.25837438768632204729, 0.29501172360931029887});
@@ -78,7 +78,7 @@ std::string_view to_string(CompositionMethod m) {
 DriftKickCoefficients stormer_verlet_coefficients() { return {{0.5, 0.5}, {1.0}, 2}; }
 
 DriftKickCoefficients pefrl_coefficients() {
-  // Omelyan, Mryglod & Folk (2002), eq. (20): a position-first scheme, so the kick
+  // Omelyan, Mryglod & Folk (2002): a position-first scheme, so the kick
   // sequence starts and ends with 0 (no kick) around the five drifts.
   const double xi = 0.1786178958448091, lambda = -0.2123418310626054, chi = -0.06626458266981849;
   return {{0.0, 0.5 * (1.0 - 2.0 * lambda), lambda, lambda, 0.5 * (1.0 - 2.0 * lambda), 0.0},
@@ -87,7 +87,7 @@ DriftKickCoefficients pefrl_coefficients() {
 }
 
 DriftKickCoefficients blanes_moan_s6_coefficients() {
-  // Blanes & Moan (2002), Table 3: the Runge-Kutta-Nystrom method SRKN_6^b, six stages, order 4,
+  // Blanes & Moan (2002): the Runge-Kutta-Nystrom method SRKN_6^b, six stages, order 4,
   // sequence B(b1) A(a1) B(b2) A(a2) B(b3) A(a3) B(b4) A(a3) B(b3) A(a2) B(b2) A(a1) B(b1)
   // (B: kick, A: drift). The observed order in tests/hamiltonian/order_test.cpp is 4.00.
   const double b1 = 0.0792036964311957, b2 = 0.353172906049774, b3 = -0.0420650803577195;

@@ -63,7 +63,7 @@ struct PointMagnets {
 /// precesses backwards) while H stays conserved; see docs/hamiltonian.md. The trap breaks
 /// translations: H and the angular impulse are conserved, the linear impulse is not.
 /// Precession model: Fetter & Svidzinsky, J. Phys. Condens. Matter 13, R135 (2001);
-/// Middelkamp et al., Phys. Rev. A 84, 011605 (2011) (paper ref. 42).
+/// Middelkamp et al., Phys. Rev. A 84, 011605 (2011); the paper's quasi-2D model (its ref. 42).
 struct BecVortices {
   using State = Eigen::VectorXd;
   PointVortices vortices;     ///< strengths and interaction normalisation

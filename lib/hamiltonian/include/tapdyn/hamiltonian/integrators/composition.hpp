@@ -11,7 +11,7 @@ namespace tapdyn::hamiltonian {
 /// The composition methods with sourced weights. Each is checked by its observed order
 /// in tests/hamiltonian/order_test.cpp (the test that the digits are right).
 enum class CompositionMethod {
-  yoshida4,   ///< triple jump, 3 stages, order 4: w1 = w3 = 1/(2 − 2^{1/3}), w2 = −2^{1/3} w1 (Yoshida 1990, eq. 5.19; Creutz & Gocksch 1989)
+  yoshida4,   ///< triple jump, 3 stages, order 4: w1 = w3 = 1/(2 − 2^{1/3}), w2 = −2^{1/3} w1 (Yoshida 1990; M. Creutz, A. Gocksch, Phys. Rev. Lett. 63, 9 (1989))
   suzuki4,    ///< 5 stages, order 4: p = 1/(4 − 4^{1/3}), (p, p, 1 − 4p, p, p); M. Suzuki, Phys. Lett. A 146, 319 (1990)
   yoshida6,   ///< 7 stages, order 6: Yoshida's solution A; H. Yoshida, Phys. Lett. A 150, 262 (1990), Table 1
   kahan_li6,  ///< 9 stages, order 6: W. Kahan, R.-C. Li, Math. Comp. 66, 1089 (1997); digits as in HLW Sec. V.3.2

@@ -11,8 +11,8 @@ namespace tapdyn::hamiltonian {
 
 /// Butcher tableau of the s-stage Gauss–Legendre method (order 2s): nodes c_i are the
 /// zeros of the shifted Legendre polynomial P_s(2c − 1). Hairer, Lubich & Wanner,
-/// Geometric Numerical Integration (Springer 2006), Sec. II.1.3; Hairer & Wanner,
-/// Solving ODEs II, Table IV.5.2 (s = 3).
+/// Geometric Numerical Integration (Springer 2006), Ch. II; Hairer & Wanner,
+/// Solving ODEs II, Sec. IV.5 (s = 3).
 template <int S>
 struct GaussTableau;
 template <>
@@ -45,8 +45,8 @@ struct GaussTableau<3> {
 /// symplectic for every Hamiltonian (also non-separable ones, so point vortices), symmetric,
 /// and it conserves every quadratic invariant exactly (the angular impulse Σγ|z|²).
 /// The stage equations Z_i = h Σ_j a_ij f(x + Z_j) are solved by fixed-point iteration
-/// until round-off: stop when the update ‖ΔZ‖∞ is 0 or stops decreasing (HLW Sec. VIII.6);
-/// the increment is added with compensated (Kahan) summation (HLW Sec. VIII.5), whose
+/// until round-off: stop when the update ‖ΔZ‖∞ is 0 or stops decreasing (HLW Ch. VIII);
+/// the increment is added with compensated (Kahan) summation (HLW Ch. VIII), whose
 /// carry is kept while the caller passes back the state this stepper produced.
 /// `converged()` is false after a step whose iteration failed to contract within
 /// `max_iterations`; the state is then still updated and the caller should report it

@@ -23,14 +23,14 @@ DriftKickCoefficients stormer_verlet_coefficients();
 /// PEFRL, position-extended Forest–Ruth-like, order 4 with 4 force evaluations:
 /// drifts (ξ, χ, 1 − 2(χ + ξ), χ, ξ), kicks ((1 − 2λ)/2, λ, λ, (1 − 2λ)/2) with
 /// ξ = 0.1786178958448091, λ = −0.2123418310626054, χ = −0.06626458266981849.
-/// I. P. Omelyan, I. M. Mryglod, R. Folk, Comput. Phys. Commun. 146, 188 (2002), eq. (20).
+/// I. P. Omelyan, I. M. Mryglod, R. Folk, Comput. Phys. Commun. 146, 188 (2002).
 DriftKickCoefficients pefrl_coefficients();
 /// Blanes–Moan S6 = SRKN_6^b: the six-stage Runge–Kutta–Nyström splitting of order 4 with a
 /// small error constant (valid because T is quadratic in y); kicks (b1, b2, b3, b4, b3, b2, b1),
 /// drifts (a1, a2, a3, a3, a2, a1), b = (0.0792036964311957, 0.353172906049774,
 /// −0.0420650803577195, 1 − 2Σ), a = (0.209515106613362, −0.143851773179818, ½ − a1 − a2).
 /// "S6" is the number of stages: the order is 4 (observed 4.00 in the order test).
-/// S. Blanes, P. C. Moan, J. Comput. Appl. Math. 142, 313 (2002), Table 3.
+/// S. Blanes, P. C. Moan, J. Comput. Appl. Math. 142, 313 (2002) (method SRKN_6^b).
 DriftKickCoefficients blanes_moan_s6_coefficients();
 
 /// A drift–kick stepper for separable systems (PointMagnets), modelling odeint's Stepper.
