@@ -157,3 +157,21 @@ TEST_CASE("--plot draws the trajectory picture", "[unit]") {
   CHECK(fs::exists(png));
   CHECK(fs::file_size(png) > 1000);
 }
+
+TEST_CASE("a failing run exits 1, names the step and writes no NaN", "[unit]") {
+  TempDir d("ham_fail");
+  const std::string out = d.file("run.tsv"), pair = d.file("pair.toml");
+  {
+    std::ofstream f(pair);
+    f << "system = \"vortices\"\ngamma = [1.0, 1.0]\nx = [0.0, 0.01]\ny = [0.0, 0.0]\n";
+  }
+  // Rotation rate 2/0.01² = 2e4: a Gauss step of dt = 1 cannot contract.
+  const auto r = run_tapdyn("hamiltonian --case '" + pair + "' --scheme gauss4 --dt 1 --steps 3 -o '" + out + "'");
+  CAPTURE(r.err);
+  CHECK(r.status == 1);
+  CHECK(r.err.find("not_converged") != std::string::npos);
+  CHECK(r.err.find("step 1") != std::string::npos);
+  const auto text = tapdyn::testing::slurp(out);
+  CHECK(text.find("nan") == std::string::npos);
+  CHECK(tapdyn::read_table_rows(out).size() == 1);  // only t = 0: the steps before the failure
+}
