@@ -147,7 +147,7 @@ TEST_CASE("random:N is reproducible from its seed; the BEC case passes its invar
   CHECK(r.out.find("linear impulse") == std::string::npos);  // not conserved in the trap: not checked
 }
 
-TEST_CASE("--plot draws the trajectory picture", "[unit]") {
+TEST_CASE("hamiltonian with --plot draws the trajectory picture", "[unit]") {
   if (!tapdyn::gnuplot_available()) return;  // the picture needs gnuplot; its absence is tested in cli_test
   TempDir d("ham_plot");
   const std::string out = d.file("run.tsv"), png = d.file("run.png");
