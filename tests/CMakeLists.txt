@@ -33,7 +33,7 @@ tapdyn_add_tests(pipeline
   SOURCES pipeline/sweep_test.cpp pipeline/scan2d_test.cpp pipeline/merge_test.cpp
   LIBS tapdyn::pipeline)
 tapdyn_add_tests(tools
-  SOURCES tools/cli_test.cpp tools/golden_test.cpp
+  SOURCES tools/cli_test.cpp tools/golden_test.cpp tools/hamiltonian_cli_test.cpp
   LIBS tapdyn::core)
 target_compile_definitions(tapdyn_tools_tests PRIVATE
   TAPDYN_EXE="$<TARGET_FILE:tapdyn>"
@@ -46,3 +46,7 @@ target_compile_definitions(tapdyn_dem_tests PRIVATE
   TAPDYN_EXE="$<TARGET_FILE:tapdyn>"
   TAPDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(tapdyn_dem_tests tapdyn)
+tapdyn_add_tests(hamiltonian
+  SOURCES hamiltonian/systems_test.cpp hamiltonian/order_test.cpp hamiltonian/structure_test.cpp
+          hamiltonian/physics_test.cpp
+  LIBS tapdyn::hamiltonian OpenMP::OpenMP_CXX)

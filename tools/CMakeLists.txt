@@ -9,6 +9,8 @@ add_executable(tapdyn
   merge.cpp
   periodic.cpp
   continue.cpp
-  dem.cpp)
-target_link_libraries(tapdyn PRIVATE tapdyn::pipeline tapdyn::dem GSL::gsl tapdyn::warnings)
+  dem.cpp
+  hamiltonian.cpp
+  invariants.cpp)
+target_link_libraries(tapdyn PRIVATE tapdyn::pipeline tapdyn::dem tapdyn::hamiltonian GSL::gsl tapdyn::warnings)
 install(TARGETS tapdyn RUNTIME DESTINATION bin)
