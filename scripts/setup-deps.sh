@@ -15,6 +15,7 @@ packages=(
   libtomlplusplus-dev # toml++: case files
   gnuplot-nox        # --plot pictures (pngcairo terminal)
   libbenchmark-dev   # Google Benchmark (benchmarks only)
+  auto-07p gfortran  # AUTO-07p continuation peer check (it compiles Fortran equation files)
 )
 
 missing=()

@@ -29,6 +29,12 @@ tapdyn_add_tests(analysis
   SOURCES analysis/lyapunov_test.cpp analysis/orbit_test.cpp analysis/continuation_test.cpp
           analysis/periodic_test.cpp
   LIBS tapdyn::analysis tapdyn::maps GSL::gsl)
+# Peer comparisons run external codes; a missing peer makes the test print "SKIPPED:".
+add_executable(tapdyn_peer_tests analysis/auto_peer_test.cpp)
+target_link_libraries(tapdyn_peer_tests PRIVATE tapdyn_test_main tapdyn::analysis tapdyn::maps GSL::gsl tapdyn::warnings)
+target_compile_definitions(tapdyn_peer_tests PRIVATE TAPDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+catch_discover_tests(tapdyn_peer_tests TEST_SPEC "[peer]" TEST_PREFIX "analysis.peer."
+  PROPERTIES LABELS peer SKIP_REGULAR_EXPRESSION "SKIPPED:")
 tapdyn_add_tests(pipeline
   SOURCES pipeline/sweep_test.cpp pipeline/scan2d_test.cpp pipeline/merge_test.cpp
   LIBS tapdyn::pipeline)
