@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "tapdyn/core/error.hpp"
+#include "tapdyn/maps/catalogue.hpp"
 #include "tapdyn/pipeline/continuation.hpp"
 
 namespace tapdyn::tools {
@@ -15,7 +16,7 @@ cli::Subcommand add_continue(CLI::App& app) {
   struct Flags {
     cli::SystemFlags sys;
     pipeline::ContinueConfig config;
-    std::string param, direction = "up";
+    std::string param, direction = "up", plot_var;
     double start = std::nan("");
   };
   auto f = std::make_shared<Flags>();
@@ -27,9 +28,14 @@ cli::Subcommand add_continue(CLI::App& app) {
               "Exit 1 if a branch failed (its part computed so far is still written).");
   cli::add_system_flags(*sub, f->sys);
   sub->add_option("--param", f->param, "continued parameter and interval NAME=FROM:TO")->required()->type_name("NAME=FROM:TO");
-  cli::bind_option(*sub, "start", f->start, "parameter value of the initial condition (default: FROM, or TO going down)");
+  sub->add_option_function<std::string>(
+         "--start", [f](const std::string& v) { f->start = parse_double(v, "--start"); },
+         "parameter value of the initial condition")
+      ->type_name("X")
+      ->default_str("FROM, or TO with --direction down");
   sub->add_option("--direction", f->direction, "up, down or both (from the start value)")->default_str("up");
   cli::bind_fields(*sub, f->config.options);
+  sub->add_option("--plot-var", f->plot_var, "variable drawn by --plot (default: the system's usual one)");
   cli::add_output_flags(*sub, f->sys, "branch file");
   return {sub, [f]() {
             pipeline::ContinueConfig& c = f->config;
@@ -52,6 +58,13 @@ cli::Subcommand add_continue(CLI::App& app) {
             c.both_directions = f->direction == "both";
             c.start = std::isnan(f->start) ? (c.options.direction > 0 ? c.from : c.to) : f->start;
             pipeline::validate(c);
+            int var = -1;
+            if (!f->plot_var.empty()) {
+              const auto& vars = maps::find_map(c.system).variables;
+              for (std::size_t i = 0; i < vars.size(); ++i)
+                if (vars[i] == f->plot_var) var = static_cast<int>(i);
+              if (var < 0) throw InvalidArgument("--plot-var '" + f->plot_var + "' is not a variable of " + c.system);
+            }
             cli::check_outputs(f->sys);
             AtomicFile out(f->sys.output);
             const auto run = pipeline::run_continuation(c);
@@ -60,7 +73,7 @@ cli::Subcommand add_continue(CLI::App& app) {
             std::cerr << pipeline::continuation_report(c, run);
             if (f->sys.output != "-") cli::inform("continue", "wrote " + f->sys.output);
             if (!f->sys.plot.empty()) {
-              pipeline::plot_branches(c, f->sys.output, f->sys.plot);
+              pipeline::plot_branches(c, f->sys.output, f->sys.plot, var);
               cli::inform("continue", "wrote " + f->sys.plot);
             }
             bool failed = false;

@@ -297,10 +297,10 @@ std::string continuation_report(const ContinueConfig& c, const ContinueRun& r) {
   return s;
 }
 
-void plot_branches(const ContinueConfig& c, const std::string& branch_file, const std::string& png) {
+void plot_branches(const ContinueConfig& c, const std::string& branch_file, const std::string& png, int variable) {
   const auto& entry = maps::find_map(c.system);
   const int d = static_cast<int>(entry.variables.size());
-  const int var = entry.plot_variable;
+  const int var = variable >= 0 ? variable : entry.plot_variable;
   // Orbit diagram of the same interval underneath, followed from the continuation's initial
   // condition with warm starts: upwards from the start value, and downwards from it.
   const std::string sweep_file = png + ".sweep.tmp." + std::to_string(::getpid());

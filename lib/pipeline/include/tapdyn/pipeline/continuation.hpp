@@ -62,6 +62,7 @@ void write_branches(const ContinueConfig& c, const ContinueRun& r, Provenance p,
 /// Events, cascade and Feigenbaum ratios as text; statuses of branches that failed.
 std::string continuation_report(const ContinueConfig& c, const ContinueRun& r);
 /// The branch drawn over the orbit diagram of the same interval.
-void plot_branches(const ContinueConfig& c, const std::string& branch_file, const std::string& png);
+/// `variable`: index of the state variable drawn (−1: the catalogue's usual one).
+void plot_branches(const ContinueConfig& c, const std::string& branch_file, const std::string& png, int variable = -1);
 
 }  // namespace tapdyn::pipeline
