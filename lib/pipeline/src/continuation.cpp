@@ -11,32 +11,18 @@
 #include "tapdyn/core/number.hpp"
 #include "tapdyn/maps/catalogue.hpp"
 #include "tapdyn/pipeline/sweep.hpp"
+#include "common.hpp"
 
 namespace tapdyn::pipeline {
+
+using namespace detail;
 
 namespace {
 
 using maps::AnyMap;
 
-std::uint64_t mix(std::uint64_t x) {  // splitmix64, as for the sweeps' random ICs
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
 
-template <class State>
-State to_state(const std::vector<double>& v) {
-  State s;
-  for (int i = 0; i < s.size(); ++i) s(i) = v[static_cast<std::size_t>(i)];
-  return s;
-}
 
-void check_ic(const maps::MapInfo& e, const std::vector<double>& ic) {
-  if (ic.size() != e.variables.size())
-    throw InvalidArgument("--ic has " + std::to_string(ic.size()) + " value(s); system " + e.name + " needs " +
-                          std::to_string(e.variables.size()));
-}
 
 std::string multiplier_columns_text(const Eigen::VectorXcd& mu) {
   std::string s;
@@ -79,14 +65,7 @@ PeriodicRun find_orbits(const PeriodicConfig& c) {
         std::vector<State> seeds;
         for (const auto& ic : c.ics) seeds.push_back(to_state<State>(ic));
         for (int j = 0; j < c.seeds; ++j) {
-          std::uint64_t h = mix(c.seed ^ mix(static_cast<std::uint64_t>(j)));
-          State s;
-          for (int i = 0; i < s.size(); ++i) {
-            h = mix(h);
-            const auto ui = static_cast<std::size_t>(i);
-            s(i) = entry.ic_low[ui] + static_cast<double>(h >> 11) * 0x1.0p-53 * (entry.ic_high[ui] - entry.ic_low[ui]);
-          }
-          seeds.push_back(s);
+          seeds.push_back(random_in_box<State>(entry, splitmix64(c.seed ^ splitmix64(static_cast<std::uint64_t>(j)))));
         }
         run.seeds_tried = static_cast<int>(seeds.size());
         for (const auto& s : seeds) run.converged += analysis::periodic_orbit(m, s, c.options).status == Status::ok;
@@ -225,11 +204,7 @@ void write_branches(const ContinueConfig& c, const ContinueRun& r, Provenance p,
   for (std::size_t j = 0; j < icv.size(); ++j) ic += (j ? "," : "") + format_double(icv[j]);
   p.add("ic", ic + (c.ic.empty() ? " (default)" : ""));
   p.add("directions", std::string(c.both_directions ? "both" : (c.options.direction > 0 ? "up" : "down")));
-  analysis::ContinuationOptions o = c.options;
-  visit_fields(o, [&](std::string_view n, auto& v, const char*) {
-    if constexpr (std::is_same_v<std::decay_t<decltype(v)>, double>) p.add(std::string(n), v);
-    else p.add(std::string(n), static_cast<long long>(v));
-  });
+  describe_options("", c.options, p);
   p.note("method: pseudo-arclength continuation (Keller 1977); test functions dmu/ds (LP), det(M + I) (PD),");
   p.note("  prod_{i<j}(mu_i mu_j - 1) with a complex pair (NS), smooth-piece labels (BC); Kuznetsov (2004) ch. 10");
   p.note("stability codes: 0 sink, 1 source, 2 saddle, 3 neutral; event: LP fold, PD flip, NS Neimark-Sacker, "

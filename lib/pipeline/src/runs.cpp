@@ -6,17 +6,10 @@
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/number.hpp"
 #include "tapdyn/maps/catalogue.hpp"
+#include "common.hpp"
 
 namespace tapdyn::pipeline {
 
-namespace {
-template <class State>
-State to_state(const std::vector<double>& v) {
-  State s;
-  for (int i = 0; i < s.size(); ++i) s(i) = v[static_cast<std::size_t>(i)];
-  return s;
-}
-}  // namespace
 
 void validate(const RunSpec& s) {
   const auto m = maps::make_map(s.system, s.sets);
@@ -57,7 +50,7 @@ std::vector<analysis::LyapunovResult> lyapunov_runs(const RunSpec& s, const anal
     out.push_back(std::visit(
         [&](const auto& map) {
           using State = typename std::decay_t<decltype(map)>::State;
-          return analysis::lyapunov_spectrum(map, to_state<State>(ic), o);
+          return analysis::lyapunov_spectrum(map, detail::to_state<State>(ic), o);
         },
         m));
   }
@@ -73,7 +66,7 @@ std::vector<OrbitRun> orbit_runs(const RunSpec& s, const analysis::OrbitOptions&
     out.push_back(std::visit(
         [&](const auto& map) {
           using State = typename std::decay_t<decltype(map)>::State;
-          auto r = analysis::orbit(map, to_state<State>(ic), o);
+          auto r = analysis::orbit(map, detail::to_state<State>(ic), o);
           OrbitRun run{r.status, r.message, {}, r.period};
           run.points.reserve(r.points.size());
           for (const auto& p : r.points) run.points.emplace_back(p);
@@ -89,13 +82,6 @@ std::vector<OrbitRun> orbit_runs(const RunSpec& s, const analysis::OrbitOptions&
 namespace tapdyn::pipeline {
 
 namespace {
-template <class O>
-void add_options(O opts, Provenance& p) {
-  visit_fields(opts, [&](std::string_view n, auto& v, const char*) {
-    if constexpr (std::is_same_v<std::decay_t<decltype(v)>, double>) p.add(std::string(n), v);
-    else p.add(std::string(n), static_cast<long long>(v));
-  });
-}
 std::string pad(std::string s, std::size_t w) {
   if (s.size() < w) s.insert(0, w - s.size(), ' ');
   return s;
@@ -136,7 +122,7 @@ std::string lyapunov_report(const RunSpec& s, const analysis::LyapunovOptions& o
 void write_lyapunov_table(const RunSpec& s, const analysis::LyapunovOptions& o,
                           const std::vector<analysis::LyapunovResult>& results, Provenance p, AtomicFile& out) {
   describe(s, p);
-  add_options(o, p);
+  detail::describe_options("", o, p);
   p.note("method: QR (Householder) re-orthonormalisation every iteration; Benettin et al., Meccanica 15, 9 (1980)");
   p.note("rows: one per initial condition whose orbit stayed finite; ic indexes the ic lines above; stderr over blocks");
   const int k = n_exponents(o, s);
@@ -174,7 +160,7 @@ void write_lyapunov_convergence(const analysis::LyapunovResult& r, const analysi
 void write_orbit_table(const RunSpec& s, const analysis::OrbitOptions& o, const std::vector<OrbitRun>& runs,
                        Provenance p, AtomicFile& out) {
   describe(s, p);
-  add_options(o, p);
+  detail::describe_options("", o, p);
   for (std::size_t i = 0; i < runs.size(); ++i) {
     p.add("status " + std::to_string(i),
           std::string(to_string(runs[i].status)) + (runs[i].message.empty() ? "" : ": " + runs[i].message));

@@ -13,11 +13,13 @@
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/number.hpp"
 #include "tapdyn/maps/catalogue.hpp"
+#include "common.hpp"
 
 namespace tapdyn::pipeline {
 
 namespace {
 
+using namespace detail;
 using maps::AnyMap;
 using maps::MapInfo;
 
@@ -27,15 +29,6 @@ void append_int(std::string& out, long long v) {
   out.append(buf, end);
 }
 
-/// splitmix64 (Steele, Lea, Flood, OOPSLA 2014): a fixed, platform-independent mixer, so
-/// random initial conditions depend only on (seed, grid index, ic index).
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
-double unit_uniform(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
 
 std::vector<Assignment> sets_with(const std::vector<Assignment>& sets, const std::string& name, double v) {
   std::vector<Assignment> out = sets;
@@ -66,14 +59,6 @@ void validate_common(const std::string& system, const std::vector<Assignment>& s
   (void)maps::make_map(system, sets);
 }
 
-void check_ic(const MapInfo& entry, const std::vector<double>& ic) {
-  if (ic.size() != entry.variables.size()) {
-    std::string vars;
-    for (const auto& v : entry.variables) vars += (vars.empty() ? "" : ",") + v;
-    throw InvalidArgument("initial condition has " + std::to_string(ic.size()) + " value(s); system " +
-                          entry.name + " needs " + std::to_string(entry.variables.size()) + " (" + vars + ")");
-  }
-}
 
 std::string join_numbers(const std::vector<double>& v) {
   std::string s;
@@ -97,13 +82,6 @@ void describe_system(const std::string& system, const std::vector<Assignment>& s
   }
 }
 
-template <class O>
-void describe_options(const std::string& prefix, O opts, Provenance& p) {
-  visit_fields(opts, [&](std::string_view name, auto& v, const char*) {
-    if constexpr (std::is_same_v<std::decay_t<decltype(v)>, double>) p.add(prefix + std::string(name), v);
-    else p.add(prefix + std::string(name), static_cast<long long>(v));
-  });
-}
 
 std::string shard_text(const Shard& s, long long size) {
   return std::to_string(s.index) + "/" + std::to_string(s.count) + " (grid indices " +
@@ -120,23 +98,12 @@ int nthreads(int requested) { return requested > 0 ? requested : omp_get_max_thr
 template <class State>
 std::vector<State> point_ics(const SweepConfig& c, const MapInfo& entry, long long grid_index) {
   std::vector<State> out;
-  auto to_state = [](const std::vector<double>& v) {
-    State s;
-    for (int i = 0; i < s.size(); ++i) s(i) = v[static_cast<std::size_t>(i)];
-    return s;
-  };
-  if (c.ics.empty() && c.random_ics == 0) out.push_back(to_state(entry.default_ic));
-  for (const auto& ic : c.ics) out.push_back(to_state(ic));
+  if (c.ics.empty() && c.random_ics == 0) out.push_back(to_state<State>(entry.default_ic));
+  for (const auto& ic : c.ics) out.push_back(to_state<State>(ic));
   for (int j = 0; j < c.random_ics; ++j) {
-    std::uint64_t h = splitmix64(c.seed ^ splitmix64(static_cast<std::uint64_t>(grid_index) * 0x100000001B3ULL +
-                                                      static_cast<std::uint64_t>(j)));
-    State s;
-    for (int i = 0; i < s.size(); ++i) {
-      h = splitmix64(h);
-      const auto ui = static_cast<std::size_t>(i);
-      s(i) = entry.ic_low[ui] + unit_uniform(h) * (entry.ic_high[ui] - entry.ic_low[ui]);
-    }
-    out.push_back(s);
+    const std::uint64_t h = splitmix64(c.seed ^ splitmix64(static_cast<std::uint64_t>(grid_index) * 0x100000001B3ULL +
+                                                             static_cast<std::uint64_t>(j)));
+    out.push_back(random_in_box<State>(entry, h));
   }
   return out;
 }
