@@ -50,3 +50,6 @@ tapdyn_add_tests(hamiltonian
   SOURCES hamiltonian/systems_test.cpp hamiltonian/order_test.cpp hamiltonian/structure_test.cpp
           hamiltonian/physics_test.cpp
   LIBS tapdyn::hamiltonian OpenMP::OpenMP_CXX)
+tapdyn_add_tests(bsr
+  SOURCES bsr/bsr_test.cpp
+  LIBS tapdyn::bsr tapdyn::dem tapdyn::core)

@@ -1,0 +1,384 @@
+// SPDX-License-Identifier: MIT
+#include "tapdyn/bsr/bsr.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <utility>
+
+#include "tapdyn/core/error.hpp"
+#include "tapdyn/core/number.hpp"
+
+namespace tapdyn::bsr {
+namespace {
+
+[[noreturn]] void bad(const std::string& field, double value, const std::string& rule) {
+  throw InvalidArgument(field + " = " + format_double(value) + "; " + rule);
+}
+
+long long kernel_half_width(const BsrParams& p) { return 2 * p.cells_per_radius; }  // J: 2r = J h
+long long ghosts(const BsrParams& p) { return std::max<long long>(kernel_half_width(p), 2); }
+
+/// Weight of a pair at separation z (z·w the product of separation and relative velocity):
+/// 1 approaching (z w < 0), e² separating (z w > 0), their mean at z w = 0 (σ(0) = 0, as in eq. 8).
+double dissipation(double zw, double e2) {
+  if (zw < 0.0) return 1.0;
+  if (zw > 0.0) return e2;
+  return 0.5 * (1.0 + e2);
+}
+
+/// −ÿ0(t), the pseudo-force of the floor frame between velocity jumps. A half-sine tap or a
+/// vibration obeys ÿ0 = −ω² y0 with ω = π/τ or 2πf, and y0 = 0 between taps.
+double pseudo_force(const dem::Floor& f, double t) {
+  switch (f.motion) {
+    case dem::FloorMotion::fixed: return 0.0;
+    case dem::FloorMotion::single_tap:
+    case dem::FloorMotion::periodic: {
+      const double w = std::numbers::pi / f.duration;
+      return w * w * dem::floor_position(f, t);
+    }
+    case dem::FloorMotion::vibration: {
+      const double w = 2.0 * std::numbers::pi * f.frequency;
+      return w * w * dem::floor_position(f, t);
+    }
+  }
+  return 0.0;
+}
+
+/// Padded copies of the fields with the boundary ghosts filled (index i + G is cell i).
+struct Work {
+  std::vector<double> rho, u, f, drho, du, dm;
+  std::vector<double> rho0, u0, m0, rho1, u1, m1;
+};
+thread_local Work work;
+
+void fill_ghosts(std::vector<double>& rho, std::vector<double>& u, long long n, long long g, TopBoundary top) {
+  const auto G = static_cast<std::size_t>(g);
+  const auto N = static_cast<std::size_t>(n);
+  for (std::size_t k = 0; k < G; ++k) {  // floor: the mirror image column
+    rho[G - 1 - k] = rho[G + k];
+    u[G - 1 - k] = -u[G + k];
+  }
+  for (std::size_t k = 0; k < G; ++k) {
+    const std::size_t i = G + N + k;
+    if (top == TopBoundary::mirror) {
+      rho[i] = rho[G + N - 1 - k];
+      u[i] = -u[G + N - 1 - k];
+    } else {
+      rho[i] = 0.0;
+      u[i] = 3.0 * u[i - 1] - 3.0 * u[i - 2] + u[i - 3];
+    }
+  }
+}
+
+double interpolate_u(const std::vector<double>& u, double xi, double h, long long g, long long n) {
+  // Linear between cell centres; ξ_i = (i + ½)h, padded index i + g.
+  double s = xi / h - 0.5;
+  const double lo = -static_cast<double>(g), hi = static_cast<double>(n + g - 2);
+  s = std::clamp(s, lo, hi);
+  const double fl = std::floor(s);
+  const auto j = static_cast<std::size_t>(static_cast<long long>(fl) + g);
+  const double a = s - fl;
+  return (1.0 - a) * u[j] + a * u[j + 1];
+}
+
+/// Right-hand side of the semi-discrete system at time t; fields in work.rho/work.u (padded, ghosts
+/// filled here). `c_hv` (signal speed) and `rho_edge` (edge threshold) are frozen for the step.
+/// Face form: dρ_k = −(Φ_{k+½} − Φ_{k−½})/h, du_k = −(Ψ_{k+½} − Ψ_{k−½})/h + a_k + ext, with
+/// central fluxes Φ = ½(F_k + F_{k+1}) + κc G[ρ], Ψ = ¼(u_k² + u_{k+1}²) + κc G[u] (G the third
+/// difference, so that the damping is −κ c/h Δ⁴), except at faces next to a cell with ρ < rho_edge
+/// (the free top, gaps), where the local Lax–Friedrichs (Rusanov) flux ½(F_k + F_{k+1}) − ½c(ρ_{k+1} − ρ_k)
+/// keeps ρ >= 0 (docs/bsr.md).
+void rhs(const BsrParams& p, const std::vector<double>& markers, double t, double c_hv, double rho_edge) {
+  const long long n = p.n_cells(), g = ghosts(p), J = kernel_half_width(p);
+  const double h = p.cell(), d = p.diameter;
+  fill_ghosts(work.rho, work.u, n, g, p.top);
+  auto& rho = work.rho;
+  auto& u = work.u;
+  const std::size_t np = rho.size();
+  for (std::size_t i = 0; i < np; ++i) work.f[i] = rho[i] * u[i];
+  const double e2 = p.restitution * p.restitution;
+  const double pre = p.interaction ? p.kernel_prefactor() * h : 0.0;
+  const double ext = -p.gravity + pseudo_force(p.floor, t);
+  const double kc = p.hyperviscosity * c_hv;
+  // Face fluxes for faces k−½, k = G .. G + N (face k−½ lies between padded cells k − 1 and k).
+  auto& phi = work.rho0;
+  auto& psi = work.u0;
+  phi.assign(np, 0.0);
+  psi.assign(np, 0.0);
+  const auto G = static_cast<std::size_t>(g), N = static_cast<std::size_t>(n);
+  for (std::size_t k = G; k <= G + N; ++k) {
+    const std::size_t a = k - 1, b = k;
+    const double fr = 0.5 * (work.f[a] + work.f[b]), fu = 0.25 * (u[a] * u[a] + u[b] * u[b]);
+    if (std::min(rho[a], rho[b]) < rho_edge) {
+      phi[k] = fr - 0.5 * c_hv * (rho[b] - rho[a]);
+      psi[k] = fu - 0.5 * c_hv * (u[b] - u[a]);
+    } else {
+      phi[k] = fr + kc * (rho[b + 1] - 3.0 * rho[b] + 3.0 * rho[a] - rho[a - 1]);
+      psi[k] = fu + kc * (u[b + 1] - 3.0 * u[b] + 3.0 * u[a] - u[a - 1]);
+    }
+  }
+  for (long long i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i + g);
+    double a = 0.0;
+    if (pre != 0.0) {
+      // Trapezoid over z = jh, |j| < J (the end points have weight (2r − |z|) = 0, j = 0 has σ = 0).
+      for (long long j = 1; j < J; ++j) {
+        const double w = d - static_cast<double>(j) * h;
+        const auto up = k + static_cast<std::size_t>(j), dn = k - static_cast<std::size_t>(j);
+        a -= w * rho[up] * dissipation(u[up] - u[k], e2);   // mass above pushes down
+        a += w * rho[dn] * dissipation(u[k] - u[dn], e2);   // mass below pushes up
+      }
+      a *= pre;
+    }
+    const double xi = (static_cast<double>(i) + 0.5) * h;
+    double dr = -(phi[k + 1] - phi[k]) / h;
+    double du = -(psi[k + 1] - psi[k]) / h + a + ext;
+    if (p.source_rho) dr += p.source_rho(xi, t);
+    if (p.source_u) du += p.source_u(xi, t);
+    work.drho[k] = dr;
+    work.du[k] = du;
+  }
+  for (std::size_t m = 0; m < markers.size(); ++m) work.dm[m] = interpolate_u(u, markers[m], h, g, n);
+}
+
+}  // namespace
+
+long long BsrParams::n_cells() const { return static_cast<long long>(std::ceil(height / cell() - 1e-9)); }
+double BsrParams::mass() const { return density * std::numbers::pi * diameter * diameter * diameter / 6.0; }
+double BsrParams::kernel_prefactor() const { return k1 / (mass() * m0); }
+
+void validate(const BsrParams& p) {
+  if (!(p.diameter > 0.0)) bad("BsrParams::diameter", p.diameter, "must be > 0");
+  if (!(p.density > 0.0)) bad("BsrParams::density", p.density, "must be > 0");
+  if (!(p.k1 > 0.0)) bad("BsrParams::k1", p.k1, "must be > 0");
+  if (!(p.restitution > 0.0 && p.restitution <= 1.0)) bad("BsrParams::restitution", p.restitution, "must be in (0, 1]");
+  if (!(p.gravity >= 0.0)) bad("BsrParams::gravity", p.gravity, "must be >= 0");
+  if (!(p.m0 > 0.0 && std::isfinite(p.m0))) bad("BsrParams::m0", p.m0, "must be > 0");
+  if (!(p.height > 0.0)) bad("BsrParams::height", p.height, "must be > 0");
+  if (p.cells_per_radius < 1 || p.cells_per_radius > 1000)
+    bad("BsrParams::cells_per_radius", static_cast<double>(p.cells_per_radius), "must be in [1, 1000]");
+  if (!(p.edge_fraction >= 0.0 && p.edge_fraction < 1.0)) bad("BsrParams::edge_fraction", p.edge_fraction, "must be in [0, 1)");
+  if (!(p.hyperviscosity >= 0.0 && p.hyperviscosity <= 0.1))
+    bad("BsrParams::hyperviscosity", p.hyperviscosity, "must be in [0, 0.1]");
+  if (p.n_cells() < 3 * ghosts(p)) bad("BsrParams::height", p.height, "must span at least 6 sphere radii");
+  dem::validate(p.floor);
+}
+
+void validate(const RunOptions& o) {
+  if (!(o.duration >= 0.0 && std::isfinite(o.duration))) bad("RunOptions::duration", o.duration, "must be >= 0");
+  if (!(o.output_interval > 0.0)) bad("RunOptions::output_interval", o.output_interval, "must be > 0");
+  if (!(o.courant > 0.0 && o.courant <= max_courant))
+    bad("RunOptions::courant", o.courant, "must be in (0, " + format_double(max_courant) + "]");
+  if (!(o.negative_density_tolerance >= 0.0))
+    bad("RunOptions::negative_density_tolerance", o.negative_density_tolerance, "must be >= 0");
+  if (o.max_steps < 1) bad("RunOptions::max_steps", static_cast<double>(o.max_steps), "must be >= 1");
+}
+
+double cell_centre(const BsrParams& p, long long i) { return (static_cast<double>(i) + 0.5) * p.cell(); }
+
+double initial_density(double xi, long long n_spheres, double diameter) {
+  const double top = static_cast<double>(n_spheres) * diameter;
+  return (xi >= 0.0 && xi < top) ? (2.0 / diameter) * (1.0 - xi / top) : 0.0;
+}
+
+double hydrostatic_m0(const BsrParams& p, long long n_spheres) {
+  if (!(p.gravity > 0.0)) bad("BsrParams::gravity", p.gravity, "must be > 0 for a hydrostatic column");
+  if (n_spheres < 1) bad("n_spheres", static_cast<double>(n_spheres), "must be >= 1");
+  const double dbar = 0.5 * (1.0 + p.restitution * p.restitution);
+  return 2.0 * p.k1 * dbar * p.diameter / (3.0 * p.mass() * p.gravity * static_cast<double>(n_spheres));
+}
+
+BsrState initial_state(const BsrParams& p, long long n_spheres) {
+  validate(p);
+  if (n_spheres < 1) bad("n_spheres", static_cast<double>(n_spheres), "must be >= 1");
+  const double top = static_cast<double>(n_spheres) * p.diameter;
+  if (top + p.diameter > p.height)
+    bad("BsrParams::height", p.height, "must be >= (N + 1) d = " + format_double(top + p.diameter));
+  BsrState s;
+  const long long n = p.n_cells();
+  s.rho.resize(static_cast<std::size_t>(n));
+  s.u.assign(static_cast<std::size_t>(n), -dem::floor_velocity(p.floor, 0.0));
+  for (long long i = 0; i < n; ++i)
+    s.rho[static_cast<std::size_t>(i)] = initial_density(cell_centre(p, i), n_spheres, p.diameter);
+  for (long long k = 0; k < n_spheres; ++k) s.markers.push_back((static_cast<double>(k) + 0.5) * p.diameter);
+  return s;
+}
+
+double signal_speed(const BsrState& s, const BsrParams& p) {
+  double umax = 0.0, rmax = 0.0;
+  for (std::size_t i = 0; i < s.u.size(); ++i) {
+    umax = std::max(umax, std::abs(s.u[i]));
+    rmax = std::max(rmax, s.rho[i]);
+  }
+  const double c = p.interaction ? std::sqrt(p.kernel_prefactor() * rmax * p.diameter * p.diameter * p.diameter / 3.0) : 0.0;
+  return umax + c;
+}
+
+double max_time_step(const BsrState& s, const BsrParams& p, double courant) {
+  const double v = signal_speed(s, p);
+  return v > 0.0 ? courant * p.cell() / v : courant * std::sqrt(p.cell() / std::max(p.gravity, 1e-300));
+}
+
+void advance(BsrState& s, const BsrParams& p, double dt) {
+  if (!(dt > 0.0)) bad("advance: dt", dt, "must be > 0");
+  const double c_hv = signal_speed(s, p);
+  double rho_max = 0.0;
+  for (double v : s.rho) rho_max = std::max(rho_max, v);
+  const double rho_edge = p.edge_fraction * rho_max;
+  const double limit = max_time_step(s, p, max_courant);
+  if (dt > limit)
+    bad("advance: dt", dt, "exceeds the Courant limit " + format_double(max_courant) + " (dt <= " + format_double(limit) + " s)");
+  const long long n = p.n_cells(), g = ghosts(p);
+  const auto G = static_cast<std::size_t>(g), N = static_cast<std::size_t>(n);
+  const std::size_t np = N + 2 * G, nm = s.markers.size();
+  for (auto* v : {&work.rho, &work.u, &work.f, &work.drho, &work.du}) v->assign(np, 0.0);
+  work.dm.assign(nm, 0.0);
+  std::vector<double> m = s.markers;
+  // Shu–Osher SSP-RK3: y1 = y + dt L(y, t); y2 = ¾y + ¼(y1 + dt L(y1, t + dt));
+  // y' = ⅓y + ⅔(y2 + dt L(y2, t + dt/2)).
+  const double stage_t[3] = {s.t, s.t + dt, s.t + 0.5 * dt};
+  const double a_old[3] = {0.0, 0.75, 1.0 / 3.0};
+  for (std::size_t i = 0; i < N; ++i) {
+    work.rho[G + i] = s.rho[i];
+    work.u[G + i] = s.u[i];
+  }
+  for (int st = 0; st < 3; ++st) {
+    rhs(p, m, stage_t[st], c_hv, rho_edge);
+    const double a = a_old[st], b = 1.0 - a;
+    for (std::size_t i = 0; i < N; ++i) {
+      const std::size_t k = G + i;
+      work.rho[k] = a * s.rho[i] + b * (work.rho[k] + dt * work.drho[k]);
+      work.u[k] = a * s.u[i] + b * (work.u[k] + dt * work.du[k]);
+    }
+    for (std::size_t q = 0; q < nm; ++q) m[q] = a * s.markers[q] + b * (m[q] + dt * work.dm[q]);
+  }
+  for (std::size_t i = 0; i < N; ++i) {
+    s.rho[i] = work.rho[G + i];
+    s.u[i] = work.u[G + i];
+  }
+  s.markers = std::move(m);
+  s.t += dt;
+}
+
+double total_mass(const BsrState& s, const BsrParams& p) {
+  double m = 0.0;
+  for (double r : s.rho) m += r;
+  return m * p.cell();
+}
+
+double mass_coordinate(const BsrState& s, const BsrParams& p, double xi) {
+  const double h = p.cell();
+  double m = 0.0;
+  for (std::size_t i = 0; i < s.rho.size(); ++i) {
+    const double lo = static_cast<double>(i) * h;
+    if (xi <= lo) break;
+    m += s.rho[i] * std::min(h, xi - lo);
+  }
+  return m;
+}
+
+double RunResult::cell_steps_per_second() const {
+  return wall_seconds > 0.0 ? static_cast<double>(cells) * static_cast<double>(steps) / wall_seconds : 0.0;
+}
+
+RunResult run(const BsrParams& p, const BsrState& s0, const RunOptions& o) {
+  validate(p);
+  validate(o);
+  const long long n = p.n_cells();
+  if (static_cast<long long>(s0.rho.size()) != n || s0.u.size() != s0.rho.size())
+    throw InvalidArgument("bsr::run: state has " + std::to_string(s0.rho.size()) + " cells; params need " +
+                          std::to_string(n));
+  RunResult r;
+  r.cells = n;
+  BsrState s = s0;
+  const double t_end = s0.t + o.duration;
+  // Floor velocity jumps (half-sine starts and ends, a vibration's start): u_rel −= Δẏ0 there.
+  std::vector<std::pair<double, double>> jumps;
+  const dem::Floor& fl = p.floor;
+  if (fl.motion == dem::FloorMotion::single_tap || fl.motion == dem::FloorMotion::periodic) {
+    const double dv = fl.amplitude * std::numbers::pi / fl.duration;
+    for (long long k = 0;; ++k) {
+      const double ts = dem::tap_start(fl, k);
+      if (ts < 0.0 || ts > t_end) break;
+      if (ts > s0.t) jumps.emplace_back(ts, dv);
+      if (ts + fl.duration > s0.t && ts + fl.duration <= t_end) jumps.emplace_back(ts + fl.duration, dv);
+    }
+  } else if (fl.motion == dem::FloorMotion::vibration && fl.start > s0.t && fl.start <= t_end) {
+    jumps.emplace_back(fl.start, 2.0 * std::numbers::pi * fl.frequency * fl.amplitude);
+  }
+  std::sort(jumps.begin(), jumps.end());
+  double rho_ref = 0.0;
+  for (double v : s0.rho) rho_ref = std::max(rho_ref, v);
+  const double neg_limit = -o.negative_density_tolerance * rho_ref;
+
+  auto record = [&]() {
+    const double y0 = dem::floor_position(fl, s.t), v0 = dem::floor_velocity(fl, s.t);
+    r.times.push_back(s.t);
+    r.floor_y.push_back(y0);
+    for (double m : s.markers) r.markers.push_back(y0 + m);
+    double ke = 0.0;
+    for (std::size_t i = 0; i < s.rho.size(); ++i) ke += s.rho[i] * (s.u[i] + v0) * (s.u[i] + v0);
+    r.ke.push_back(0.5 * p.mass() * ke * p.cell());
+    r.mass.push_back(total_mass(s, p));
+    if (o.record_fields) {
+      r.rho.insert(r.rho.end(), s.rho.begin(), s.rho.end());
+      for (double v : s.u) r.u.push_back(v + v0);
+    }
+  };
+  record();
+  const auto start = std::chrono::steady_clock::now();
+  std::size_t next_jump = 0;
+  long long next_out = 1;
+  const double tiny = 1e-12 * std::max(o.output_interval, 1e-300);
+  r.status = Status::ok;
+  while (s.t < t_end - tiny) {
+    if (r.steps >= o.max_steps) {
+      r.status = Status::not_converged;
+      r.message = "step limit " + std::to_string(o.max_steps) + " reached at t = " + format_double(s.t) + " s";
+      break;
+    }
+    const double t_out = std::min(s0.t + static_cast<double>(next_out) * o.output_interval, t_end);
+    double target = t_out;
+    if (next_jump < jumps.size()) target = std::min(target, jumps[next_jump].first);
+    double dt = max_time_step(s, p, o.courant);
+    bool hit = false;
+    if (s.t + dt >= target - tiny) {
+      dt = target - s.t;
+      hit = true;
+    } else if (s.t + 2.0 * dt > target) {
+      dt = 0.5 * (target - s.t);  // two near-equal steps rather than one sliver
+    }
+    advance(s, p, dt);
+    ++r.steps;
+    if (hit) s.t = target;
+    // Non-finite or negative density (beyond the tolerance) stops the run, keeping the records.
+    for (std::size_t i = 0; i < s.rho.size(); ++i) {
+      r.min_density = std::min(r.min_density, s.rho[i]);
+      if (!std::isfinite(s.rho[i]) || !std::isfinite(s.u[i]) || s.rho[i] < neg_limit) {
+        r.status = Status::non_finite;
+        r.message = std::string(std::isfinite(s.rho[i]) && std::isfinite(s.u[i]) ? "negative density " : "non-finite field ") +
+                    "rho = " + format_double(s.rho[i]) + " /cm at t = " + format_double(s.t) + " s, xi = " +
+                    format_double(cell_centre(p, static_cast<long long>(i))) + " cm above the floor (cell " +
+                    std::to_string(i) + ")";
+        break;
+      }
+    }
+    if (r.status != Status::ok) break;
+    while (next_jump < jumps.size() && jumps[next_jump].first <= s.t + tiny) {
+      for (double& v : s.u) v -= jumps[next_jump].second;
+      ++next_jump;
+    }
+    if (s.t >= t_out - tiny) {
+      record();
+      ++next_out;
+    }
+  }
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (r.status == Status::ok) r.message = "completed " + std::to_string(r.steps) + " steps";
+  r.final_state = std::move(s);
+  return r;
+}
+
+}  // namespace tapdyn::bsr
