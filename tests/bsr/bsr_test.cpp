@@ -244,3 +244,34 @@ TEST_CASE("Markers follow the mass coordinate to truncation error", "[physics]")
   CHECK(drifts.back() < 0.07);
   CHECK(drifts_below_top.back() < 0.01);
 }
+
+TEST_CASE("The hydrostatic profile balances gravity in the column interior to truncation error", "[physics]") {
+  // With m0 = hydrostatic_m0 the linear profile (2/d)(1 − ξ/Nd) balances gravity exactly wherever
+  // the kernel support [ξ − 2r, ξ + 2r] lies inside the column (docs/bsr.md, eq. H). The trapezoid sum
+  // of ∫ z(2r − z) dz is low by 1/J² (J = 2r/h), so the interior accelerates at −g/J²: order 2.
+  // Checked at t = 0.004 s, before the adjustment at the floor and the top (docs/bsr.md) arrives
+  // (sound speed ≈ 31 cm/s at mid-column, distance ≥ 0.7 cm).
+  std::vector<double> speeds, orders;
+  for (long long cpr : {2, 4, 8}) {
+    BsrParams p = fig4_params(cpr);
+    p.floor = tapdyn::dem::Floor{};
+    const BsrState s = initial_state(p, 10);
+    RunOptions o;
+    o.duration = 0.004;
+    o.output_interval = 0.004;
+    o.record_fields = false;
+    const RunResult r = run(p, s, o);
+    REQUIRE(r.status == tapdyn::Status::ok);
+    double umax = 0.0;
+    for (long long i = 0; i < p.n_cells(); ++i) {
+      const double xi = cell_centre(p, i);
+      if (xi > 0.7 && xi < 1.3) umax = std::max(umax, std::abs(r.final_state.u[static_cast<std::size_t>(i)]));
+    }
+    const double J = 2.0 * static_cast<double>(cpr);
+    CHECK_THAT(umax, WithinAbs(p.gravity * 0.004 / (J * J), 0.1 * p.gravity * 0.004 / (J * J)));
+    if (!speeds.empty()) orders.push_back(std::log2(speeds.back() / umax));
+    speeds.push_back(umax);
+  }
+  CAPTURE(speeds, orders);
+  CHECK(std::abs(orders.back() - 2.0) < 0.2);
+}

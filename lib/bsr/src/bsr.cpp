@@ -20,12 +20,11 @@ namespace {
 long long kernel_half_width(const BsrParams& p) { return 2 * p.cells_per_radius; }  // J: 2r = J h
 long long ghosts(const BsrParams& p) { return std::max<long long>(kernel_half_width(p), 2); }
 
-/// Weight of a pair at separation z (z·w the product of separation and relative velocity):
-/// 1 approaching (z w < 0), e² separating (z w > 0), their mean at z w = 0 (σ(0) = 0, as in eq. 8).
-double dissipation(double zw, double e2) {
-  if (zw < 0.0) return 1.0;
-  if (zw > 0.0) return e2;
-  return 0.5 * (1.0 + e2);
+/// Weight of a pair with separating speed w (w < 0 approaching): D̄ − ((1 − e²)/2) σ_v(w), D̄ = (1 + e²)/2,
+/// so 1 approaching and e² separating; σ_v = tanh(w/v) for v > 0, the sign function of eq. (8) for v = 0.
+double dissipation(double w, double e2, double v) {
+  const double s = v > 0.0 ? std::tanh(w / v) : (w > 0.0 ? 1.0 : (w < 0.0 ? -1.0 : 0.0));
+  return 0.5 * (1.0 + e2) - 0.5 * (1.0 - e2) * s;
 }
 
 /// −ÿ0(t), the pseudo-force of the floor frame between velocity jumps. A half-sine tap or a
@@ -50,6 +49,7 @@ double pseudo_force(const dem::Floor& f, double t) {
 struct Work {
   std::vector<double> rho, u, f, drho, du, dm;
   std::vector<double> rho0, u0, m0, rho1, u1, m1;
+  std::vector<long long> near;
 };
 thread_local Work work;
 
@@ -72,6 +72,28 @@ void fill_ghosts(std::vector<double>& rho, std::vector<double>& u, long long n, 
   }
 }
 
+/// Vacuum extension: a cell with ρ < rho_vac carries no mass, so its velocity is replaced by that of
+/// the nearest cell with mass (ties: the lower one). Otherwise the free-falling "test particle"
+/// velocity of the vacuum would be mixed into the column's edge by the edge flux (docs/bsr.md).
+void extend_vacuum(std::vector<double>& u, const std::vector<double>& rho, std::size_t first, std::size_t count,
+                   double rho_vac, std::vector<long long>& near) {
+  near.assign(count, -1);
+  long long last = -1;
+  for (std::size_t i = 0; i < count; ++i) {
+    if (rho[first + i] >= rho_vac) last = static_cast<long long>(i);
+    near[i] = last;
+  }
+  last = -1;
+  for (std::size_t ii = count; ii-- > 0;) {
+    if (rho[first + ii] >= rho_vac) last = static_cast<long long>(ii);
+    if (rho[first + ii] >= rho_vac || last < 0) continue;
+    const long long i = static_cast<long long>(ii);
+    if (near[ii] < 0 || last - i < i - near[ii]) near[ii] = last;
+  }
+  for (std::size_t i = 0; i < count; ++i)
+    if (rho[first + i] < rho_vac && near[i] >= 0) u[first + i] = u[first + static_cast<std::size_t>(near[i])];
+}
+
 double interpolate_u(const std::vector<double>& u, double xi, double h, long long g, long long n) {
   // Linear between cell centres; ξ_i = (i + ½)h, padded index i + g.
   double s = xi / h - 0.5;
@@ -90,9 +112,12 @@ double interpolate_u(const std::vector<double>& u, double xi, double h, long lon
 /// difference, so that the damping is −κ c/h Δ⁴), except at faces next to a cell with ρ < rho_edge
 /// (the free top, gaps), where the local Lax–Friedrichs (Rusanov) flux ½(F_k + F_{k+1}) − ½c(ρ_{k+1} − ρ_k)
 /// keeps ρ >= 0 (docs/bsr.md).
-void rhs(const BsrParams& p, const std::vector<double>& markers, double t, double c_hv, double rho_edge) {
+void rhs(const BsrParams& p, const std::vector<double>& markers, double t, double c_hv, double rho_edge,
+         double rho_vac) {
   const long long n = p.n_cells(), g = ghosts(p), J = kernel_half_width(p);
   const double h = p.cell(), d = p.diameter;
+  if (rho_vac > 0.0)
+    extend_vacuum(work.u, work.rho, static_cast<std::size_t>(g), static_cast<std::size_t>(n), rho_vac, work.near);
   fill_ghosts(work.rho, work.u, n, g, p.top);
   auto& rho = work.rho;
   auto& u = work.u;
@@ -100,6 +125,7 @@ void rhs(const BsrParams& p, const std::vector<double>& markers, double t, doubl
   for (std::size_t i = 0; i < np; ++i) work.f[i] = rho[i] * u[i];
   const double e2 = p.restitution * p.restitution;
   const double pre = p.interaction ? p.kernel_prefactor() * h : 0.0;
+  const double vd = p.dissipation_velocity;
   const double ext = -p.gravity + pseudo_force(p.floor, t);
   const double kc = p.hyperviscosity * c_hv;
   // Face fluxes for faces k−½, k = G .. G + N (face k−½ lies between padded cells k − 1 and k).
@@ -127,8 +153,8 @@ void rhs(const BsrParams& p, const std::vector<double>& markers, double t, doubl
       for (long long j = 1; j < J; ++j) {
         const double w = d - static_cast<double>(j) * h;
         const auto up = k + static_cast<std::size_t>(j), dn = k - static_cast<std::size_t>(j);
-        a -= w * rho[up] * dissipation(u[up] - u[k], e2);   // mass above pushes down
-        a += w * rho[dn] * dissipation(u[k] - u[dn], e2);   // mass below pushes up
+        a -= w * rho[up] * dissipation(u[up] - u[k], e2, vd);   // mass above pushes down
+        a += w * rho[dn] * dissipation(u[k] - u[dn], e2, vd);   // mass below pushes up
       }
       a *= pre;
     }
@@ -159,6 +185,9 @@ void validate(const BsrParams& p) {
   if (!(p.height > 0.0)) bad("BsrParams::height", p.height, "must be > 0");
   if (p.cells_per_radius < 1 || p.cells_per_radius > 1000)
     bad("BsrParams::cells_per_radius", static_cast<double>(p.cells_per_radius), "must be in [1, 1000]");
+  if (!(p.vacuum_fraction >= 0.0 && p.vacuum_fraction <= p.edge_fraction))
+    bad("BsrParams::vacuum_fraction", p.vacuum_fraction, "must be in [0, edge_fraction]");
+  if (!(p.dissipation_velocity >= 0.0)) bad("BsrParams::dissipation_velocity", p.dissipation_velocity, "must be >= 0");
   if (!(p.edge_fraction >= 0.0 && p.edge_fraction < 1.0)) bad("BsrParams::edge_fraction", p.edge_fraction, "must be in [0, 1)");
   if (!(p.hyperviscosity >= 0.0 && p.hyperviscosity <= 0.1))
     bad("BsrParams::hyperviscosity", p.hyperviscosity, "must be in [0, 0.1]");
@@ -227,6 +256,7 @@ void advance(BsrState& s, const BsrParams& p, double dt) {
   double rho_max = 0.0;
   for (double v : s.rho) rho_max = std::max(rho_max, v);
   const double rho_edge = p.edge_fraction * rho_max;
+  const double rho_vac = p.vacuum_fraction * rho_max;
   const double limit = max_time_step(s, p, max_courant);
   if (dt > limit)
     bad("advance: dt", dt, "exceeds the Courant limit " + format_double(max_courant) + " (dt <= " + format_double(limit) + " s)");
@@ -245,7 +275,7 @@ void advance(BsrState& s, const BsrParams& p, double dt) {
     work.u[G + i] = s.u[i];
   }
   for (int st = 0; st < 3; ++st) {
-    rhs(p, m, stage_t[st], c_hv, rho_edge);
+    rhs(p, m, stage_t[st], c_hv, rho_edge, rho_vac);
     const double a = a_old[st], b = 1.0 - a;
     for (std::size_t i = 0; i < N; ++i) {
       const std::size_t k = G + i;
@@ -254,6 +284,7 @@ void advance(BsrState& s, const BsrParams& p, double dt) {
     }
     for (std::size_t q = 0; q < nm; ++q) m[q] = a * s.markers[q] + b * (m[q] + dt * work.dm[q]);
   }
+  if (rho_vac > 0.0) extend_vacuum(work.u, work.rho, G, N, rho_vac, work.near);
   for (std::size_t i = 0; i < N; ++i) {
     s.rho[i] = work.rho[G + i];
     s.u[i] = work.u[G + i];

@@ -27,6 +27,7 @@ struct BsrParams {
   double k1 = 1e8;              ///< Walton–Braun loading stiffness K1 (dyn/cm)
   double restitution = 0.9;     ///< e in (0, 1]; separating pairs interact with weight e² (docs/bsr.md)
   double gravity = 981.0;       ///< g (cm/s²)
+  double dissipation_velocity = 1.0;  ///< v_D (cm/s): σ(w) of eq. (8) smoothed to tanh(w/v_D); 0: the sign function
   double m0 = 1.0;              ///< dimensionless fitting factor: kernel prefactor K1/(m m0)
   bool interaction = true;      ///< false: the kernel is off (free fall tests)
   dem::Floor floor;             ///< floor motion y0(t); the solver works in the floor frame
@@ -34,6 +35,7 @@ struct BsrParams {
   long long cells_per_radius = 5;  ///< r/h (integer, so the kernel support ±2r falls on grid points)
   double hyperviscosity = 1.0 / 32.0;  ///< κ of the 4th-difference damping −κ c/h Δ⁴ (docs/bsr.md)
   double edge_fraction = 0.05;  ///< faces next to cells with ρ < this × max ρ use the Rusanov flux (docs/bsr.md)
+  double vacuum_fraction = 1e-4;  ///< cells with ρ < this × max ρ are vacuum: u copied from the nearest cell with mass
   TopBoundary top = TopBoundary::vacuum;
   /// Optional source terms (manufactured solutions): added to u_t and ρ_t at (ξ, t), ξ floor frame.
   std::function<double(double, double)> source_u, source_rho;
