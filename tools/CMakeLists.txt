@@ -10,7 +10,8 @@ add_executable(tapdyn
   periodic.cpp
   continue.cpp
   dem.cpp
+  bsr.cpp
   hamiltonian.cpp
   invariants.cpp)
-target_link_libraries(tapdyn PRIVATE tapdyn::pipeline tapdyn::dem tapdyn::hamiltonian GSL::gsl tapdyn::warnings)
+target_link_libraries(tapdyn PRIVATE tapdyn::pipeline tapdyn::dem tapdyn::bsr tapdyn::hamiltonian GSL::gsl tapdyn::warnings)
 install(TARGETS tapdyn RUNTIME DESTINATION bin)

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 add_library(tapdyn_bsr
-  src/bsr.cpp)
+  src/bsr.cpp
+  src/output.cpp)
 add_library(tapdyn::bsr ALIAS tapdyn_bsr)
 target_include_directories(tapdyn_bsr PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tapdyn_bsr

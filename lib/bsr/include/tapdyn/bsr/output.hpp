@@ -1,0 +1,49 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// A BSR run of a DEM case file (data/cases/*.toml), and its data files (columns: docs/bsr.md).
+#include <string>
+#include <vector>
+
+#include "tapdyn/bsr/bsr.hpp"
+#include "tapdyn/core/table.hpp"
+#include "tapdyn/dem/case.hpp"
+
+namespace tapdyn::bsr {
+
+/// Settings of the continuum run that a DEM case does not have.
+struct CaseOptions {
+  double m0 = 0.0;                     ///< kernel factor; 0: hydrostatic_m0 (column height N d)
+  long long cells_per_radius = 5;      ///< r/h
+  double courant = 0.5;                ///< Courant number of the step
+  double height = 0.0;                 ///< grid top (cm); 0: N d + 2 cm
+  double dissipation_velocity = 1.0;   ///< v_D (cm/s)
+};
+/// Calls v(name, ref, help) for every field.
+template <class V>
+void visit_fields(CaseOptions& o, V&& v) {
+  v("m0", o.m0, "kernel factor m0 (dimensionless); 0: the hydrostatic value (column height N d)");
+  v("cells_per_radius", o.cells_per_radius, "grid cells per sphere radius r/h");
+  v("courant", o.courant, "Courant number of the time step, <= 1");
+  v("height", o.height, "grid top above the floor (cm); 0: N d + 2 cm");
+  v("dissipation_velocity", o.dissipation_velocity, "v_D (cm/s) of the smoothed dissipation switch");
+}
+
+struct CaseSetup {
+  BsrParams params;
+  BsrState initial;
+  RunOptions options;
+  long long n_spheres = 0;
+};
+/// Builds the continuum run of a case (the DEM's validation applies: InvalidArgument naming the key).
+CaseSetup build(const dem::DemCase& c, const CaseOptions& o);
+
+/// Adds the case, the solver settings and the references to a provenance block.
+void describe(const dem::DemCase& c, const CaseSetup& s, const RunResult& r, Provenance& p);
+/// Writes markers.dat (t, y0, y_1..y_N lab), energy.dat (t, KE, mass), fields.dat (t, y, rho, u; lab y,
+/// blocks per output time) into `dir` (must exist). Returns the paths.
+std::vector<std::string> write_outputs(const CaseSetup& s, const RunResult& r, const Provenance& base,
+                                       const std::string& dir);
+/// One-paragraph summary for stdout.
+std::string summary(const CaseSetup& s, const RunResult& r);
+
+}  // namespace tapdyn::bsr
