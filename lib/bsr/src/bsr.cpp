@@ -150,11 +150,14 @@ void rhs(const BsrParams& p, const std::vector<double>& markers, double t, doubl
     double a = 0.0;
     if (pre != 0.0) {
       // Trapezoid over z = jh, |j| < J (the end points have weight (2r − |z|) = 0, j = 0 has σ = 0).
+      const bool elastic = e2 == 1.0;  // D ≡ 1: skip the tanh
       for (long long j = 1; j < J; ++j) {
         const double w = d - static_cast<double>(j) * h;
         const auto up = k + static_cast<std::size_t>(j), dn = k - static_cast<std::size_t>(j);
-        a -= w * rho[up] * dissipation(u[up] - u[k], e2, vd);   // mass above pushes down
-        a += w * rho[dn] * dissipation(u[k] - u[dn], e2, vd);   // mass below pushes up
+        const double d_up = elastic ? 1.0 : dissipation(u[up] - u[k], e2, vd);
+        const double d_dn = elastic ? 1.0 : dissipation(u[k] - u[dn], e2, vd);
+        a -= w * rho[up] * d_up;  // mass above pushes down
+        a += w * rho[dn] * d_dn;  // mass below pushes up
       }
       a *= pre;
     }
