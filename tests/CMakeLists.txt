@@ -50,3 +50,6 @@ tapdyn_add_tests(hamiltonian
   SOURCES hamiltonian/systems_test.cpp hamiltonian/order_test.cpp hamiltonian/structure_test.cpp
           hamiltonian/physics_test.cpp
   LIBS tapdyn::hamiltonian OpenMP::OpenMP_CXX)
+tapdyn_add_tests(flows
+  SOURCES flows/systems_test.cpp flows/poincare_test.cpp flows/lyapunov_test.cpp
+  LIBS tapdyn::flows tapdyn::analysis tapdyn::maps)

@@ -1,0 +1,198 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// Concepts for flows and the step-by-step integrators used by the flow adapters:
+/// Boost.Odeint's Dormand–Prince 5(4) with dense output, or controlled Fehlberg 7(8).
+// odeint's Eigen adapter needs the whole of odeint declared first (Boost 1.74).
+#include <boost/numeric/odeint.hpp>
+#include <boost/numeric/odeint/external/eigen/eigen.hpp>
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <string_view>
+#include <utility>
+
+#include "tapdyn/core/concepts.hpp"
+
+namespace tapdyn::flows {
+
+/// A vector field with odeint's System signature on a fixed-size Eigen state.
+template <class F>
+concept vector_field = requires(const F& f, const state_t<F>& x, state_t<F>& dxdt, double t) {
+  requires(state_t<F>::ColsAtCompileTime == 1);
+  requires(state_t<F>::RowsAtCompileTime > 0);
+  f(x, dxdt, t);
+};
+
+/// A vector field with an analytic Jacobian `jacobian(x, J, t)` (J = ∂f/∂x).
+template <class F>
+concept has_flow_jacobian = requires(const F& f, const state_t<F>& x, jacobian_t<F>& j, double t) {
+  f.jacobian(x, j, t);
+};
+
+/// A periodically forced vector field: `period()` is the forcing period.
+template <class F>
+concept periodically_forced = requires(const F& f) {
+  { f.period() } -> std::convertible_to<double>;
+};
+
+/// Jacobian ∂f/∂x of a vector field at (x, t): analytic if given, else central differences
+/// with hᵢ = ∛ε·max(1, |xᵢ|) (error ≈ ε^(2/3) relative for smooth fields).
+template <vector_field F>
+jacobian_t<F> flow_jacobian(const F& f, const state_t<F>& x, double t) {
+  jacobian_t<F> j;
+  if constexpr (has_flow_jacobian<F>) {
+    f.jacobian(x, j, t);
+  } else {
+    const double cbrt_eps = std::cbrt(std::numeric_limits<double>::epsilon());
+    state_t<F> fp, fm;
+    for (int i = 0; i < x.size(); ++i) {
+      const double h = cbrt_eps * std::max(1.0, std::abs(x(i)));
+      state_t<F> xp = x, xm = x;
+      xp(i) += h;
+      xm(i) -= h;
+      f(xp, fp, t);
+      f(xm, fm, t);
+      j.col(i) = (fp - fm) / (xp(i) - xm(i));
+    }
+  }
+  return j;
+}
+
+/// Integration method.
+enum class Method {
+  dopri5,  ///< Dormand–Prince 5(4), dense output (J. R. Dormand, P. J. Prince, J. Comput. Appl. Math. 6, 19, 1980)
+  rkf78,   ///< Runge–Kutta–Fehlberg 7(8), controlled (E. Fehlberg, NASA TR R-287, 1968)
+};
+std::string_view to_string(Method m);
+/// "dopri5" or "rkf78"; throws InvalidArgument otherwise.
+Method parse_method(std::string_view name);
+
+/// Integrator settings shared by the flow adapters and analyses.
+struct IntegratorOptions {
+  Method method = Method::dopri5;  ///< stepper
+  double atol = 1e-10;             ///< absolute local error bound per step (state units)
+  double rtol = 1e-10;             ///< relative local error bound per step
+  double initial_dt = 1e-3;        ///< first trial step (time units); adapted afterwards
+  double max_dt = 0.0;             ///< upper bound on the step (time units; 0: unbounded)
+};
+void validate(const IntegratorOptions& o);
+template <class V>
+void visit_fields(IntegratorOptions& o, V&& v) {
+  v("atol", o.atol, "absolute local error tolerance of the integrator");
+  v("rtol", o.rtol, "relative local error tolerance of the integrator");
+  v("initial_dt", o.initial_dt, "first trial step of the integrator");
+  v("max_dt", o.max_dt, "upper bound on the integrator step (0: none)");
+}
+
+namespace detail {
+namespace ode = boost::numeric::odeint;
+// odeint works on Eigen::VectorXd here: copying odeint's steppers copies their
+// uninitialised fixed-size Eigen workspaces, which GCC 12 flags (-Wmaybe-uninitialized);
+// dynamic vectors are sized once (initially_resizer) and never reallocated afterwards.
+using Vec = Eigen::VectorXd;
+using Dopri = ode::runge_kutta_dopri5<Vec, double, Vec, double, ode::vector_space_algebra>;
+using Rkf78 = ode::runge_kutta_fehlberg78<Vec, double, Vec, double, ode::vector_space_algebra>;
+
+/// The field f as an odeint system on Eigen::VectorXd.
+template <vector_field F>
+auto dynamic_system(const F& f) {
+  return [&f](const Vec& x, Vec& d, double t) {
+    const state_t<F> xs = x;
+    state_t<F> ds;
+    f(xs, ds, t);
+    d = ds;
+  };
+}
+
+/// Step-by-step integration with a continuous extension on the last step:
+/// `step()` advances one accepted step; `state_at(t)` for t in [t_old, t_new] is dopri5's
+/// dense-output interpolant (order 4) or, for rkf78, one explicit RKF78 step of length
+/// t − t_old from the step's start (order 7, and as accurate as the accepted step since
+/// it is shorter).
+template <vector_field F>
+class Stepper {
+ public:
+  using State = state_t<F>;
+  Stepper(const F& f, const State& x0, double t0, const IntegratorOptions& o)
+      : f_(f), o_(o), x_(x0), x_old_(x0), t_(t0), t_old_(t0), dt_(o.initial_dt),
+        dense_(ode::make_dense_output(o.atol, o.rtol, Dopri{})),
+        controlled_(ode::make_controlled(o.atol, o.rtol, Rkf78{})) {
+    if (o.max_dt > 0.0) dt_ = std::min(dt_, o.max_dt);
+    if (o_.method == Method::dopri5) dense_.initialize(x_, t0, dt_);
+  }
+  /// Advances one accepted step. Returns false if no step was accepted in 500 tries or
+  /// the state became non-finite.
+  bool step() {
+    auto sys = dynamic_system(f_);
+    if (o_.method == Method::dopri5) {
+      if (o_.max_dt > 0.0 && dense_.current_time_step() > o_.max_dt)
+        dense_.initialize(dense_.current_state(), dense_.current_time(), o_.max_dt);
+      const auto steps = dense_.do_step(sys);
+      t_old_ = steps.first;
+      t_ = steps.second;
+      x_ = dense_.current_state();
+      x_old_ = dense_.previous_state();
+    } else {
+      x_old_ = x_;
+      t_old_ = t_;
+      for (int tries = 0; tries < 500; ++tries) {
+        if (o_.max_dt > 0.0) dt_ = std::min(dt_, o_.max_dt);
+        double t = t_;
+        if (controlled_.try_step(sys, x_, t, dt_) == ode::success) {
+          t_ = t;
+          break;
+        }
+      }
+      if (t_ == t_old_) return false;
+    }
+    return x_.allFinite() && t_ > t_old_;
+  }
+  State state_at(double t) const {
+    if (t >= t_) return x_;
+    if (t <= t_old_) return x_old_;
+    Vec y = x_old_;
+    if (o_.method == Method::dopri5) {
+      dense_.calc_state(t, y);
+    } else {
+      Rkf78 one;
+      one.do_step(dynamic_system(f_), y, t_old_, t - t_old_);
+    }
+    return y;
+  }
+  double time() const { return t_; }
+  double previous_time() const { return t_old_; }
+  State state() const { return x_; }
+
+ private:
+  using Dense = ode::dense_output_runge_kutta<ode::controlled_runge_kutta<Dopri>>;
+  using Controlled = ode::controlled_runge_kutta<Rkf78>;
+  F f_;
+  IntegratorOptions o_;
+  Vec x_, x_old_;
+  double t_, t_old_, dt_;
+  mutable Dense dense_;
+  Controlled controlled_;
+};
+
+/// Integrates the odeint system `sys` on VectorXd from (x, t0) to t1 (adaptive).
+template <class System>
+void integrate_dynamic(System&& sys, Vec& x, double t0, double t1, const IntegratorOptions& o) {
+  const double dt = std::min(o.initial_dt, t1 - t0);
+  if (o.method == Method::dopri5) {
+    ode::integrate_adaptive(ode::make_controlled(o.atol, o.rtol, Dopri{}), sys, x, t0, t1, dt);
+  } else {
+    ode::integrate_adaptive(ode::make_controlled(o.atol, o.rtol, Rkf78{}), sys, x, t0, t1, dt);
+  }
+}
+
+/// Integrates the field f from (x, t0) to t1 with the chosen method (adaptive).
+template <vector_field F>
+void integrate_to(const F& f, state_t<F>& x, double t0, double t1, const IntegratorOptions& o) {
+  Vec y = x;
+  integrate_dynamic(dynamic_system(f), y, t0, t1, o);
+  x = y;
+}
+
+}  // namespace detail
+}  // namespace tapdyn::flows

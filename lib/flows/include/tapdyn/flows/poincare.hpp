@@ -1,0 +1,173 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// Poincaré section of a flow as a map: PoincareMap<F> models iterated_map.
+#include <Eigen/Core>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <string>
+#include <string_view>
+
+#include <numbers>
+
+#include "tapdyn/core/error.hpp"
+#include "tapdyn/core/status.hpp"
+#include "tapdyn/flows/integrate.hpp"
+
+namespace tapdyn::flows {
+
+/// Which crossings of the hyperplane n·x = c count.
+enum class Direction {
+  positive,  ///< n·x increasing through c ("+")
+  negative,  ///< n·x decreasing through c ("−")
+  both,      ///< either
+};
+std::string_view to_string(Direction d);
+/// "+", "-" or "both" (also "positive", "negative"); throws InvalidArgument otherwise.
+Direction parse_direction(std::string_view s);
+
+/// Options of a Poincaré section.
+struct SectionOptions {
+  IntegratorOptions integrator{};  ///< how the flow is integrated between crossings
+  Direction direction = Direction::positive;  ///< crossings that count
+  double max_time = 1e3;     ///< give up if no crossing within this time (time units)
+  int interior_samples = 4;  ///< sign checks of n·x − c at interior points of each step (>= 0),
+                             ///< so two crossings inside one step are still bracketed
+  double time_tolerance = 1e-12;  ///< root tolerance in t, relative to the bracketing step
+};
+void validate(const SectionOptions& o);
+
+/// One crossing of the section.
+struct Crossing {
+  Status status = Status::not_run;  ///< ok, or non_finite if none within max_time / the flow failed
+  Eigen::VectorXd state;            ///< state on the section (NaN if none)
+  double time = std::numeric_limits<double>::quiet_NaN();  ///< absolute time of the crossing
+  int direction = 0;                ///< +1 if n·x increases through c, −1 if it decreases
+};
+
+namespace detail {
+/// Brent's method (R. P. Brent, Algorithms for Minimization without Derivatives, 1973, ch. 4)
+/// on [a, b] with g(a)·g(b) <= 0; stops when the bracket is below `tol`.
+double brent_root(const std::function<double(double)>& g, double a, double b, double ga, double gb, double tol);
+}  // namespace detail
+
+/// Poincaré map of an autonomous flow on the hyperplane n·x = c: the image of x is the
+/// state at the next crossing in the chosen direction, integrating from t = 0 (`next`
+/// gives absolute times for flows started elsewhere). Crossings are bracketed on each
+/// accepted step, checking the sign of g = n·x − c at the step's ends and at
+/// `interior_samples` interior points of the continuous extension, then located by
+/// Brent's method on that extension to `time_tolerance`, so g = 0 holds at the image to
+/// round-off (≈ 1e-15·|x|). Starting on the section does not count as a crossing.
+/// No crossing within `max_time`: the image is NaN (Status::non_finite).
+/// M. Hénon's alternative (Physica D 5, 412, 1982) changes the independent variable; the
+/// interpolant route used here needs no extra integration. See also: StroboscopicMap.
+template <vector_field F>
+class PoincareMap {
+ public:
+  using State = state_t<F>;
+  PoincareMap(F flow, const State& normal, double offset, SectionOptions options = {})
+      : flow_(flow), normal_(normal), offset_(offset), options_(options) {
+    validate(options_);
+    if (!(normal_.norm() > 0.0) || !normal_.allFinite())
+      throw InvalidArgument("PoincareMap normal must be finite and non-zero");
+  }
+
+  /// The next crossing after (x, t0).
+  Crossing next(const State& x, double t0 = 0.0) const {
+    Crossing c;
+    detail::Stepper<F> s(flow_, x, t0, options_.integrator);
+    const auto g = [this](const State& y) { return normal_.dot(y) - offset_; };
+    const double scale = std::max(1.0, std::abs(offset_)) * normal_.norm();
+    double g_prev = g(x);
+    // A start on the section (as after a previous crossing) takes its sign from the flow.
+    bool have_prev = std::abs(g_prev) > 1e-9 * scale;
+    const int n = options_.interior_samples + 1;
+    while (s.time() < t0 + options_.max_time) {
+      if (!s.step()) break;
+      const double ta = s.previous_time(), tb = s.time();
+      double t_prev = ta;
+      for (int i = 1; i <= n; ++i) {
+        const double ti = i == n ? tb : ta + (tb - ta) * i / n;
+        const double gi = i == n ? g(s.state()) : g(s.state_at(ti));
+        if (!have_prev) {
+          if (std::abs(gi) > 1e-9 * scale) {
+            have_prev = true;
+            g_prev = gi;
+            t_prev = ti;
+          }
+          continue;
+        }
+        const int dir = gi > 0.0 && g_prev <= 0.0 ? 1 : (gi < 0.0 && g_prev >= 0.0 ? -1 : 0);
+        if (dir != 0 && wanted(dir)) {
+          const auto gt = [&](double t) { return g(s.state_at(t)); };
+          // Relative to the bracket (a fraction of one step), so the residual |g| at the
+          // image is ≈ |dg/dt|·time_tolerance·step, far below the integrator's own error.
+          const double tol = options_.time_tolerance * (ti - t_prev);
+          const double tr = detail::brent_root(gt, t_prev, ti, g_prev, gi, tol);
+          if (tr > t0 + options_.max_time) break;
+          c.state = s.state_at(tr);
+          c.time = tr;
+          c.direction = dir;
+          c.status = c.state.allFinite() ? Status::ok : Status::non_finite;
+          return c;
+        }
+        g_prev = gi;
+        t_prev = ti;
+      }
+    }
+    c.status = Status::non_finite;
+    c.state = State::Constant(std::numeric_limits<double>::quiet_NaN());
+    return c;
+  }
+
+  /// Image on the section (NaN state if there is none within max_time).
+  State operator()(const State& x) const {
+    const Crossing c = next(x, 0.0);
+    return c.state;
+  }
+
+  const F& flow() const { return flow_; }
+  const State& normal() const { return normal_; }
+  double offset() const { return offset_; }
+  const SectionOptions& options() const { return options_; }
+
+ private:
+  bool wanted(int dir) const {
+    return options_.direction == Direction::both || (dir > 0) == (options_.direction == Direction::positive);
+  }
+  F flow_;
+  State normal_;
+  double offset_;
+  SectionOptions options_;
+};
+
+/// Stroboscopic map of a periodically forced flow: x ↦ x(t_φ + T), T = f.period(),
+/// t_φ = φ0·T/(2π), i.e. sampling once per forcing period at forcing phase φ0 (rad).
+/// Because f is T-periodic in t, every iterate may restart at t_φ, so the map is
+/// autonomous and models iterated_map. See also: PoincareMap.
+template <vector_field F>
+  requires periodically_forced<F>
+class StroboscopicMap {
+ public:
+  using State = state_t<F>;
+  explicit StroboscopicMap(F flow, double phase = 0.0, IntegratorOptions options = {})
+      : flow_(flow), phase_(phase), options_(options) {
+    validate(options_);
+    if (!std::isfinite(phase)) throw InvalidArgument("StroboscopicMap phase must be finite");
+  }
+  State operator()(const State& x) const {
+    const double t_period = flow_.period();
+    const double t0 = phase_ / (2.0 * std::numbers::pi) * t_period;
+    State y = x;
+    detail::integrate_to(flow_, y, t0, t0 + t_period, options_);
+    return y;
+  }
+  const F& flow() const { return flow_; }
+
+ private:
+  F flow_;
+  double phase_;
+  IntegratorOptions options_;
+};
+
+}  // namespace tapdyn::flows
