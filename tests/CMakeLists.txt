@@ -52,4 +52,5 @@ tapdyn_add_tests(hamiltonian
   LIBS tapdyn::hamiltonian OpenMP::OpenMP_CXX)
 tapdyn_add_tests(flows
   SOURCES flows/systems_test.cpp flows/poincare_test.cpp flows/lyapunov_test.cpp
+          flows/dimension_test.cpp
   LIBS tapdyn::flows tapdyn::analysis tapdyn::maps)
