@@ -98,7 +98,7 @@ FlowLyapunovResult flow_lyapunov_spectrum(const F& f, const state_t<F>& x0, cons
     Eigen::Map<Frame> phi(y.data() + d);
     qr.compute(phi);
     const Frame q = qr.householderQ();
-    // Signs of R_ii are absorbed into Q so the frame stays continuous (not needed for |R_ii|).
+    // Only |R_ii| enters the exponents, so Q may carry either sign convention.
     Eigen::Matrix<double, d, 1> diag = qr.matrixQR().diagonal();
     phi = q;
     if (n < n_transient) continue;
