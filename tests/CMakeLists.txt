@@ -59,3 +59,7 @@ tapdyn_add_tests(hamiltonian
 tapdyn_add_tests(bsr
   SOURCES bsr/bsr_test.cpp
   LIBS tapdyn::bsr tapdyn::dem tapdyn::core)
+tapdyn_add_tests(flows
+  SOURCES flows/systems_test.cpp flows/poincare_test.cpp flows/lyapunov_test.cpp
+          flows/dimension_test.cpp
+  LIBS tapdyn::flows tapdyn::analysis tapdyn::maps)
