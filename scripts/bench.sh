@@ -4,9 +4,10 @@
 # loop written by hand (scripts/bench/com_map_baseline.cpp) and `tapdyn sweep` on two
 # threads; prints the medians and minima, the ratio tapdyn/baseline (target <= 1.3) and the
 # 1 -> 2 thread speed-up (target >= 1.8), and checks that tapdyn's data rows are
-# byte-identical to the baseline's. As a ceiling for the speed-up it also times the
-# baseline as two concurrent processes, each on half of the grid (nothing shared but the
-# machine). Figures and discussion: docs/performance.md.
+# byte-identical to the baseline's. As a ceiling for the speed-up it also times two copies
+# of the baseline run at once (nothing shared but the machine): their throughput gain
+# 2·T(one)/T(two at once) is what the two cores give to two independent jobs.
+# Figures and discussion: docs/performance.md.
 #
 # Usage: scripts/bench.sh            (from any directory)
 # Environment: BENCH_REPEAT (runs of each program, default 7, at least 5),
@@ -53,11 +54,11 @@ wall() {
   awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.4f\n", b - a }'
 }
 
-# The baseline as two processes on the two halves of the grid, run concurrently.
-baseline_halves() {
-  "$baseline" "$from" "$to" "$count" "$transient" "$record" "$tmp/half1.txt" 1/2 &
+# Two copies of the baseline at once.
+baseline_twice() {
+  "$baseline" "$from" "$to" "$count" "$transient" "$record" "$tmp/copy1.txt" &
   local pid=$!
-  "$baseline" "$from" "$to" "$count" "$transient" "$record" "$tmp/half2.txt" 2/2
+  "$baseline" "$from" "$to" "$count" "$transient" "$record" "$tmp/copy2.txt"
   wait "$pid"
 }
 
@@ -87,7 +88,7 @@ for ((i = 1; i <= repeat; ++i)); do
   wall "$tapdyn" "${sweep_args[@]}" --threads 1 -o "$tmp/tapdyn1.txt" >>"$tmp/t1"
   wall "$baseline" "$from" "$to" "$count" "$transient" "$record" "$tmp/baseline.txt" >>"$tmp/b"
   wall "$tapdyn" "${sweep_args[@]}" --threads 2 -o "$tmp/tapdyn2.txt" >>"$tmp/t2"
-  wall baseline_halves >>"$tmp/b2"
+  wall baseline_twice >>"$tmp/b2"
 done
 echo "bench: load average after: $(cut -d' ' -f1-3 /proc/loadavg)"
 
@@ -99,7 +100,7 @@ printf '%-28s %10s %10s\n' "wall time (s)" min median
 printf '%-28s %10s %10s\n' "tapdyn sweep --threads 1" "$t1_min" "$t1_med"
 printf '%-28s %10s %10s\n' "com_map_baseline" "$b_min" "$b_med"
 printf '%-28s %10s %10s\n' "tapdyn sweep --threads 2" "$t2_min" "$t2_med"
-printf '%-28s %10s %10s\n' "baseline, 2 processes" "$b2_min" "$b2_med"
+printf '%-28s %10s %10s\n' "2 baselines at once" "$b2_min" "$b2_med"
 awk -v t="$t1_med" -v b="$b_med" -v tm="$t1_min" -v bm="$b_min" \
   'BEGIN { printf "ratio tapdyn/baseline (1 thread): %.3f median, %.3f min  (target <= 1.3: %s)\n",
            t / b, tm / bm, (t / b <= 1.3) ? "met" : "NOT met" }'
@@ -107,7 +108,7 @@ awk -v t1="$t1_med" -v t2="$t2_med" -v m1="$t1_min" -v m2="$t2_min" \
   'BEGIN { printf "speed-up 1 -> 2 threads: %.3f median, %.3f min  (target >= 1.8: %s)\n",
            t1 / t2, m1 / m2, (t1 / t2 >= 1.8) ? "met" : "NOT met" }'
 awk -v b="$b_med" -v b2="$b2_med" -v m="$b_min" -v m2="$b2_min" \
-  'BEGIN { printf "machine ceiling, baseline 1 -> 2 processes: %.3f median, %.3f min\n", b / b2, m / m2 }'
+  'BEGIN { printf "machine ceiling, throughput of 2 baselines at once: %.3f median, %.3f min\n", 2 * b / b2, 2 * m / m2 }'
 
 # The data rows (everything but the '#' provenance and column lines) must agree byte for byte.
 grep -v '^#' "$tmp/tapdyn1.txt" >"$tmp/tapdyn1.rows"
@@ -119,11 +120,6 @@ if cmp -s "$tmp/tapdyn1.rows" "$tmp/baseline.rows"; then
 else
   echo "rows: tapdyn (1 thread) and baseline DIFFER; first differences:"
   diff "$tmp/tapdyn1.rows" "$tmp/baseline.rows" | head -n 10 || true
-  status=1
-fi
-cat "$tmp/half1.txt" "$tmp/half2.txt" | grep -v '^#' >"$tmp/halves.rows"
-if ! cmp -s "$tmp/halves.rows" "$tmp/baseline.rows"; then
-  echo "rows: the baseline's two halves DIFFER from its whole run"
   status=1
 fi
 if cmp -s "$tmp/tapdyn1.rows" "$tmp/tapdyn2.rows"; then

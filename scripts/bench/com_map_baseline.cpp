@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Hand-written reference loop for the com-map sweep benchmark (scripts/bench.sh).
 //
-//   com_map_baseline FROM TO COUNT TRANSIENT RECORD OUTFILE [K/N]
+//   com_map_baseline FROM TO COUNT TRANSIENT RECORD OUTFILE
 //
 // Does the work of `tapdyn sweep --system com-map --param gamma=FROM:TO:COUNT --transient
 // TRANSIENT --record RECORD --threads 1 -o OUTFILE` in plain C++, with no tapdyn code: the
@@ -12,9 +12,6 @@
 // "gamma ic n theta v period" with shortest round-trip doubles (std::to_chars). Only the
 // provenance header is left out; a single "# ..." column line is written instead, so the
 // data rows (non-'#' lines) can be compared byte for byte with tapdyn's.
-// The optional K/N computes only slice K of N of the grid (indices (K−1)·COUNT/N to
-// K·COUNT/N − 1, as tapdyn's --shard): bench.sh runs two slices as two concurrent
-// processes to measure how far this machine's two cores scale with no shared state.
 //
 // The expressions are written in the same order as tapdyn's so that, compiled with the
 // same flags, every double is bit-identical (no reassociation; GCC contracts a*b + c into
@@ -29,7 +26,6 @@
 #include <memory>
 #include <numbers>
 #include <string>
-#include <string_view>
 
 namespace {
 
@@ -131,8 +127,8 @@ long long parse_count(const char* s, const char* what, long long min) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 7 && argc != 8) {
-    std::fprintf(stderr, "usage: com_map_baseline FROM TO COUNT TRANSIENT RECORD OUTFILE [K/N]\n");
+  if (argc != 7) {
+    std::fprintf(stderr, "usage: com_map_baseline FROM TO COUNT TRANSIENT RECORD OUTFILE\n");
     return 2;
   }
   const double from = parse_double(argv[1], "FROM");
@@ -140,23 +136,6 @@ int main(int argc, char** argv) {
   const long long count = parse_count(argv[3], "COUNT", 1);
   const long long transient = parse_count(argv[4], "TRANSIENT", 0);
   const long long record = parse_count(argv[5], "RECORD", 1);
-  long long first = 0, last = count;
-  if (argc == 8) {
-    const char* slash = std::strchr(argv[7], '/');
-    if (!slash) {
-      std::fprintf(stderr, "com_map_baseline: K/N = '%s'; expected e.g. 1/2\n", argv[7]);
-      return 2;
-    }
-    const std::string k_text(static_cast<const char*>(argv[7]), slash);
-    const long long n_shards = parse_count(slash + 1, "N of K/N", 1);
-    const long long k = parse_count(k_text.c_str(), "K of K/N", 1);
-    if (k > n_shards || n_shards > count) {
-      std::fprintf(stderr, "com_map_baseline: K/N = '%s'; need 1 <= K <= N <= COUNT\n", argv[7]);
-      return 2;
-    }
-    first = (k - 1) * count / n_shards;
-    last = k * count / n_shards;
-  }
   std::FILE* f = std::fopen(argv[6], "wb");
   if (!f) {
     std::fprintf(stderr, "com_map_baseline: cannot write '%s': %s\n", argv[6], std::strerror(errno));
@@ -166,7 +145,7 @@ int main(int argc, char** argv) {
   const auto ur = static_cast<std::size_t>(record);
   std::unique_ptr<double[]> th_rec(new double[ur]), v_rec(new double[ur]);
   long long failed = 0;
-  for (long long i = first; i < last; ++i) {
+  for (long long i = 0; i < count; ++i) {
     const double gamma = grid_value(from, to, count, i);
     double th = theta0, v = v0;
     bool ok = inside(th, v);
@@ -211,7 +190,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "com_map_baseline: write to '%s' failed\n", argv[6]);
     return 1;
   }
-  std::fprintf(stderr, "com_map_baseline: %lld orbits, %lld ok, %lld escaped or non-finite\n", last - first,
-               last - first - failed, failed);
+  std::fprintf(stderr, "com_map_baseline: %lld orbits, %lld ok, %lld escaped or non-finite\n", count, count - failed,
+               failed);
   return 0;
 }
