@@ -80,7 +80,7 @@ if awk -v l="${load_before%% *}" -v n="$(nproc)" 'BEGIN { exit !(l > 0.25 * n) }
 fi
 
 # One warm-up of each (page cache, CPU frequency), then the runs interleaved so that a
-# change in the machine's load affects the three programs alike.
+# change in the machine's load affects the four measurements alike.
 "$tapdyn" "${sweep_args[@]}" --threads 1 -o "$tmp/tapdyn1.txt" 2>/dev/null
 "$baseline" "$from" "$to" "$count" "$transient" "$record" "$tmp/baseline.txt" 2>/dev/null
 : >"$tmp/t1" ; : >"$tmp/b" ; : >"$tmp/t2" ; : >"$tmp/b2"

@@ -19,7 +19,8 @@ namespace {
 using tapdyn::maps::ComMap;
 using State = ComMap::State;
 
-// A chaotic value of the benchmark grid gamma = 0:60:2000 (every orbit there runs to the end).
+// A value inside the benchmark grid gamma = 0:60:2000 with no period <= 64 (every orbit of the
+// grid runs all its iterations: none escapes).
 constexpr double bench_gamma = 45.0;
 
 void map_step(benchmark::State& st) {
@@ -70,7 +71,7 @@ void orbit_by_hand(benchmark::State& st) {
 }
 BENCHMARK(orbit_by_hand);
 
-// detect_period on 100 recorded points of a chaotic orbit: the worst case, all 64 periods tried.
+// detect_period on the 100 recorded points of that orbit (no period found: all 64 are tried).
 void period_detection(benchmark::State& st) {
   const ComMap m{.gamma = bench_gamma};
   const auto r = tapdyn::analysis::orbit(m, State(1.0, 0.5), {.transient = 5000, .record = 100});
