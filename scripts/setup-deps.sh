@@ -2,6 +2,8 @@
 # SPDX-License-Identifier: MIT
 # Install the Debian 12 packages tapdyn needs, and only those that are missing.
 # Idempotent: when everything is present it only runs dpkg-query (well under a second).
+# `--peers` also installs the benchmark-only peer codes (scripts/bench-flows.sh): SciPy for
+# Debian's /usr/bin/python3 and XPPAUT. The CI path (scripts/test.sh) never asks for them.
 set -euo pipefail
 
 packages=(
@@ -17,6 +19,16 @@ packages=(
   libbenchmark-dev   # Google Benchmark (benchmarks only)
   auto-07p gfortran  # AUTO-07p continuation peer check (it compiles Fortran equation files)
 )
+
+if [ "${1:-}" = "--peers" ]; then
+  packages+=(
+    python3-scipy      # SciPy solve_ivp peer (scripts/peers/scipy_lorenz.py)
+    xppaut             # XPPAUT batch-mode peer (scripts/peers/xppaut-lorenz.sh)
+  )
+elif [ $# -gt 0 ]; then
+  echo "setup-deps: unknown option '$1'; allowed: --peers" >&2
+  exit 2
+fi
 
 missing=()
 for p in "${packages[@]}"; do

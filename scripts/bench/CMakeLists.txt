@@ -17,3 +17,8 @@ target_link_libraries(tapdyn_micro_bench PRIVATE tapdyn::analysis tapdyn::maps b
 # Point-vortex interaction sum against a hand-written loop, and time per step (docs/performance.md).
 add_executable(hamiltonian_bench hamiltonian_bench.cpp)
 target_link_libraries(hamiltonian_bench PRIVATE tapdyn::hamiltonian OpenMP::OpenMP_CXX tapdyn::warnings)
+
+# Lorenz section crossings/s, one-step section images and the Lorenz spectrum, driven from
+# lib/flows directly; peers in scripts/peers (scipy_lorenz.py, xppaut-lorenz.sh); scripts/bench-flows.sh.
+add_executable(flows_bench flows_bench.cpp)
+target_link_libraries(flows_bench PRIVATE tapdyn::flows tapdyn::warnings)
