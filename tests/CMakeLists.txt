@@ -35,6 +35,12 @@ target_link_libraries(tapdyn_peer_tests PRIVATE tapdyn_test_main tapdyn::analysi
 target_compile_definitions(tapdyn_peer_tests PRIVATE TAPDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(tapdyn_peer_tests TEST_SPEC "[peer]" TEST_PREFIX "analysis.peer."
   PROPERTIES LABELS peer SKIP_REGULAR_EXPRESSION "SKIPPED:")
+add_executable(tapdyn_flows_peer_tests flows/scipy_peer_test.cpp)
+target_link_libraries(tapdyn_flows_peer_tests PRIVATE tapdyn_test_main tapdyn::flows tapdyn::warnings)
+target_compile_definitions(tapdyn_flows_peer_tests PRIVATE TAPDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TAPDYN_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+catch_discover_tests(tapdyn_flows_peer_tests TEST_SPEC "[peer]" TEST_PREFIX "flows.peer."
+  PROPERTIES LABELS peer SKIP_REGULAR_EXPRESSION "SKIPPED:")
 tapdyn_add_tests(pipeline
   SOURCES pipeline/sweep_test.cpp pipeline/scan2d_test.cpp pipeline/merge_test.cpp
   LIBS tapdyn::pipeline)
