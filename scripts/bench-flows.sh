@@ -8,7 +8,8 @@
 # 1. Crossings per second: from (1, 1, 1), transient to t = 100, every crossing up to
 #    t = BENCH_TEND (default 7600: about 10^4 crossings); slow configurations run to
 #    BENCH_TEND_SLOW (default 1100: about 1.3·10^3). BENCH_REPEAT runs of each (default 3),
-#    interleaved; median and minimum wall time of the job.
+#    interleaved with tapdyn stepping the same span with no section (the section's own cost);
+#    median and minimum wall time of the job.
 # 2. Accuracy per crossing: BENCH_IMAGES (default 200) points of the section, taken from a
 #    tapdyn rkf78 orbit at rtol = atol = 1e-13, are each mapped one crossing forward by every
 #    configuration and compared with the reference image (tapdyn rkf78 at 1e-13, itself
@@ -95,6 +96,12 @@ for ((r = 1; r <= repeat; r++)); do
     echo "$out" | awk '{ print $4 }' >>"$tmp/sec$i.s"
     echo "$out" | awk '{ print $2 }' >"$tmp/sec$i.n"
   done
+  # The same span stepped with no section, for the cost of the section itself.
+  for method in dopri5 rkf78; do
+    "$bench" integrate "$method" "$tol" "$tol" "$t_end" >"$tmp/int.out"
+    awk '{ print $4 }' "$tmp/int.out" >>"$tmp/int-$method.s"
+    awk '{ print $2 }' "$tmp/int.out" >"$tmp/int-$method.n"
+  done
   echo "# section run $r of $repeat done (load $(cut -d' ' -f1 /proc/loadavg))"
 done
 
@@ -125,13 +132,8 @@ for i in "${!configs[@]}"; do
     "$(awk -v n="$n" -v s="$med" 'BEGIN { print n / s }')" "$pmax" "$pmed" "$tmax" "$(compare residual "$tmp/sec$i.dat")"
 done
 for method in dopri5 rkf78; do
-  : >"$tmp/int.s"
-  for ((r = 1; r <= repeat; r++)); do
-    "$bench" integrate "$method" "$tol" "$tol" "$t_end" >"$tmp/int.out"
-    awk '{ print $4 }' "$tmp/int.out" >>"$tmp/int.s"
-  done
-  read -r med min < <(stats "$tmp/int.s")
-  echo "tapdyn $method $tol, the same span stepped with no section: median $med s, min $min s, $(awk '{ print $2 }' "$tmp/int.out") steps"
+  read -r med min < <(stats "$tmp/int-$method.s")
+  echo "tapdyn $method $tol, the same span stepped with no section: median $med s, min $min s, $(cat "$tmp/int-$method.n") steps"
 done
 xpp_start=$(xpp section 83dp "$tol" "$tol" 0.01 0.01 "$tmp/start.dat" | awk '{ print $4 }')
 echo "XPPAUT process start-up alone (total = 0.01): $xpp_start s, included in its times above"
