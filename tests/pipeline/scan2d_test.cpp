@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+#include <algorithm>
 #include <cmath>
 
 #include "pipeline/support.hpp"
@@ -68,6 +69,30 @@ TEST_CASE("scan2d shards merge into the unsharded file, blank lines included", "
   merge_shards(parts, out);
   out.commit();
   CHECK(testing::data_lines(dir.file("merged.dat")) == testing::data_lines(dir.file("whole.dat")));
+}
+
+TEST_CASE("scan2d output is byte-identical for any thread count, escapes included", "[physics]") {
+  TempDir dir("scan_threads");
+  ScanConfig c;
+  c.system = "henon";
+  // a beyond ~1.43 escapes from the default IC: cheap cells among expensive ones, so
+  // threads finish cells far out of order; 20 x 15 = 300 cells span several windows.
+  c.param = parse_param_range("a=0.9:1.6:20", "--param");
+  c.param2 = parse_param_range("b=0.1:0.3:15", "--param2");
+  c.lyap.iterations = 500;
+  c.threads = 1;
+  scan_to(c, dir.file("t1.dat"), dir.file("s1.dat"));
+  for (int threads : {2, 3}) {
+    c.threads = threads;
+    scan_to(c, dir.file("tn.dat"), dir.file("sn.dat"));
+    CHECK(testing::slurp(dir.file("t1.dat")) == testing::slurp(dir.file("tn.dat")));
+    CHECK(testing::slurp(dir.file("s1.dat")) == testing::slurp(dir.file("sn.dat")));
+  }
+  // Both kinds of cell occur (otherwise the case does not test what it says).
+  const auto status = read_table_rows(dir.file("s1.dat"));
+  const auto escaped = std::count_if(status.begin(), status.end(), [](const auto& r) { return r[2] == 1; });
+  CHECK(escaped > 0);
+  CHECK(escaped < static_cast<long>(status.size()));
 }
 
 TEST_CASE("scan2d rejects the same parameter twice", "[unit]") {

@@ -96,6 +96,12 @@ TEST_CASE("sweep output is byte-identical for 1 and 2 threads", "[physics]") {
   sweep_to(c, dir.file("t2.dat"), dir.file("t2.orb"));
   CHECK(testing::slurp(dir.file("t1.dat")) == testing::slurp(dir.file("t2.dat")));
   CHECK(testing::slurp(dir.file("t1.orb")) == testing::slurp(dir.file("t2.orb")));
+  // More threads than cores: threads are preempted mid-value, so values finish far out of
+  // order and the writer hand-over between threads is exercised (300 values > one window).
+  c.threads = 5;
+  sweep_to(c, dir.file("t5.dat"), dir.file("t5.orb"));
+  CHECK(testing::slurp(dir.file("t1.dat")) == testing::slurp(dir.file("t5.dat")));
+  CHECK(testing::slurp(dir.file("t1.orb")) == testing::slurp(dir.file("t5.orb")));
   CHECK(read_table_rows(dir.file("t1.dat")).size() == 300 * 2 * 20);  // 2 random ICs (no default), 20 points each
 }
 

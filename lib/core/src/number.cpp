@@ -9,19 +9,9 @@
 
 namespace tapdyn {
 
-void append_double(std::string& out, double x) {
-  char buf[32];
-  if (std::isnan(x)) {
-    out += "nan";
-    return;
-  }
-  if (std::isinf(x)) {
-    out += x > 0 ? "inf" : "-inf";
-    return;
-  }
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, x);
-  TAPDYN_ASSERT(ec == std::errc{});
-  out.append(buf, end);
+void detail::append_non_finite(std::string& out, double x) {
+  if (std::isnan(x)) out += "nan";
+  else out += x > 0 ? "inf" : "-inf";
 }
 
 std::string format_double(double x) {

@@ -115,7 +115,10 @@ void AtomicFile::commit() {
     if (!flushed || !closed) throw IoError("write to '" + path_ + "' failed: " + std::strerror(errno));
     return;
   }
-  const bool ok = std::fflush(file_) == 0 && ::fsync(::fileno(file_)) == 0;
+  // No fsync: the rename alone makes FILE appear whole or not at all to every reader, and
+  // an interrupted or failed run leaves no FILE. An fsync would add durability against a
+  // power loss only, for ~35 ms per 13 MB (docs/performance.md).
+  const bool ok = std::fflush(file_) == 0;
   const int close_rc = std::fclose(file_);
   file_ = nullptr;
   if (!ok || close_rc != 0 || std::rename(tmp_.c_str(), path_.c_str()) != 0) {

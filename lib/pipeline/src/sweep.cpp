@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
 #include <charconv>
 #include <cmath>
 #include <map>
@@ -127,23 +129,119 @@ struct Tally {
   }
 };
 
+/// Output of one grid position: its rows (points file and per-orbit/status table) and the
+/// tally of its orbits. Cache-line aligned so that threads filling neighbouring slots do not
+/// share a line (false sharing doubled the user time of output-heavy sweeps).
+struct alignas(64) Slot {
+  std::string rows, orows;
+  Tally tally;
+  std::atomic<bool> done{false};
+};
+
+/// Runs compute(k, slot) for k in [begin, end) on `nt` OpenMP threads (dynamic schedule)
+/// and emit(slot) for every k in increasing order, so the output does not depend on the
+/// thread count. Whichever thread finishes a position and finds the writer free emits every
+/// finished position in order, so writing overlaps the other threads' computing instead of
+/// running after each batch. Positions are processed in windows of `window` slots (bounding
+/// memory); slot strings keep their capacity from one window to the next. An exception from
+/// compute or emit stops the work and is rethrown after the parallel region.
+template <class Compute, class Emit>
+void ordered_parallel(long long begin, long long end, int nt, Compute&& compute, Emit&& emit) {
+  if (begin >= end) return;
+  const long long window = std::min(end - begin, std::max<long long>(128, 32LL * nt));
+  std::vector<Slot> slots(static_cast<std::size_t>(window));
+  omp_lock_t writer;
+  omp_init_lock(&writer);
+  long long next = begin;  // first position not yet emitted (read and written under `writer`)
+  std::exception_ptr error;
+  std::atomic<bool> failed{false};
+  const auto drain = [&](long long w0, long long w1) {  // caller holds `writer` (or runs alone)
+    while (next < w1 && !failed.load(std::memory_order_relaxed)) {
+      Slot& sl = slots[static_cast<std::size_t>(next - w0)];
+      if (!sl.done.load(std::memory_order_acquire)) break;
+      try {
+        emit(sl);
+      } catch (...) {
+        if (!error) error = std::current_exception();
+        failed.store(true);
+        break;
+      }
+      ++next;
+    }
+  };
+  for (long long w0 = begin; w0 < end && !failed.load(); w0 += window) {
+    const long long w1 = std::min(end, w0 + window);
+    for (long long k = w0; k < w1; ++k) {
+      Slot& sl = slots[static_cast<std::size_t>(k - w0)];
+      sl.rows.clear();
+      sl.orows.clear();
+      sl.tally = Tally{};
+      sl.done.store(false, std::memory_order_relaxed);
+    }
+#pragma omp parallel for schedule(dynamic, 1) num_threads(nt)
+    for (long long k = w0; k < w1; ++k) {
+      Slot& sl = slots[static_cast<std::size_t>(k - w0)];
+      if (!failed.load(std::memory_order_relaxed)) {
+        try {
+          compute(k, sl);
+        } catch (...) {
+          omp_set_lock(&writer);
+          if (!error) error = std::current_exception();
+          failed.store(true);
+          omp_unset_lock(&writer);
+        }
+      }
+      sl.done.store(true, std::memory_order_release);
+      if (omp_test_lock(&writer)) {
+        drain(w0, w1);
+        omp_unset_lock(&writer);
+      }
+    }
+    drain(w0, w1);  // whatever was finished while the writer was busy
+  }
+  omp_destroy_lock(&writer);
+  if (error) std::rethrow_exception(error);
+}
+
+/// An orbit and, if asked and the orbit is ok, the Lyapunov spectrum from its final state,
+/// with the combined status, message and iteration count (shared by sweeps and scans).
+template <class M>
+struct Evaluation {
+  analysis::OrbitResult<state_t<M>> orb;
+  analysis::LyapunovResult ly;
+  Status status = Status::not_run;
+  std::string message;
+  long long iterations = 0;
+};
+template <class M>
+Evaluation<M> evaluate(const M& map, const state_t<M>& x0, const analysis::OrbitOptions& orbit,
+                       const analysis::LyapunovOptions* lyap) {
+  Evaluation<M> e;
+  e.orb = analysis::orbit(map, x0, orbit);
+  e.status = e.orb.status;
+  e.message = e.orb.message;
+  e.iterations = e.orb.iterations;
+  if (e.status == Status::ok && lyap) {
+    e.ly = analysis::lyapunov_spectrum(map, e.orb.final_state, *lyap);
+    e.iterations += e.ly.iterations;
+    if (e.ly.status != Status::ok) {
+      e.status = e.ly.status;
+      e.message = "Lyapunov exponent: " + e.ly.message;
+    }
+  }
+  return e;
+}
+
 /// One orbit of one grid value: rows of the points file and of the orbit table.
 template <class M>
 void one_orbit(const SweepConfig& c, const M& map, double pval, int ic_index, const state_t<M>& x0,
                state_t<M>& final_state, std::string& rows, std::string& orbit_rows, Tally& tally) {
-  auto orb = analysis::orbit(map, x0, c.orbit);
-  Status status = orb.status;
-  std::string message = orb.message;
-  long long iterations = orb.iterations;
-  analysis::LyapunovResult ly;
-  if (status == Status::ok && c.lyapunov) {
-    ly = analysis::lyapunov_spectrum(map, orb.final_state, c.lyap);
-    iterations += ly.iterations;
-    if (ly.status != Status::ok) {
-      status = ly.status;
-      message = "Lyapunov exponent: " + ly.message;
-    }
-  }
+  const Evaluation<M> e = evaluate(map, x0, c.orbit, c.lyapunov ? &c.lyap : nullptr);
+  const auto& orb = e.orb;
+  const auto& ly = e.ly;
+  const Status status = e.status;
+  const std::string& message = e.message;
+  const long long iterations = e.iterations;
   final_state = orb.final_state;
   tally.add(status, message.empty() ? std::string() : "at " + c.param.name + " = " + format_double(pval) + ", ic " +
                                                           std::to_string(ic_index) + ": " + message);
@@ -208,58 +306,49 @@ Tally sweep_typed(const SweepConfig& c, const MapInfo& entry, AtomicFile& points
     // over the initial conditions of one value.
     std::vector<State> state = point_ics<State>(c, entry, grid_index(begin));
     const int n_ic = static_cast<int>(state.size());
-    std::vector<std::string> rows(static_cast<std::size_t>(n_ic)), orows(static_cast<std::size_t>(n_ic));
-    std::vector<Tally> tallies(static_cast<std::size_t>(n_ic));
+    std::vector<Slot> slots(static_cast<std::size_t>(n_ic));
     for (long long k = begin; k < end; ++k) {
       const double v = c.param.value(grid_index(k));
       const M map = std::get<M>(maps::make_map(c.system, sets_with(c.sets, c.param.name, v)));
 #pragma omp parallel for schedule(dynamic, 1) num_threads(nt)
       for (int j = 0; j < n_ic; ++j) {
         const auto uj = static_cast<std::size_t>(j);
-        rows[uj].clear();
-        orows[uj].clear();
+        Slot& sl = slots[uj];
+        sl.rows.clear();
+        sl.orows.clear();
+        sl.tally = Tally{};
         State fin = state[uj];
-        one_orbit(c, map, v, j, state[uj], fin, rows[uj], orows[uj], tallies[uj]);
+        one_orbit(c, map, v, j, state[uj], fin, sl.rows, sl.orows, sl.tally);
         state[uj] = fin;
       }
-      for (int j = 0; j < n_ic; ++j) {
-        points.write(rows[static_cast<std::size_t>(j)]);
-        if (orbits) orbits->write(orows[static_cast<std::size_t>(j)]);
+      for (const Slot& sl : slots) {  // in IC order, so the first failure is the first in grid order
+        points.write(sl.rows);
+        if (orbits) orbits->write(sl.orows);
+        tally.merge(sl.tally);
       }
       progress.advance();
     }
-    for (const auto& t : tallies) tally.merge(t);
     return tally;
   }
-  // Independent grid values: chunks processed in parallel, written in grid order.
-  const long long chunk = std::max<long long>(64, 16LL * nt);
-  std::vector<std::string> rows, orows;
-  std::vector<Tally> tallies;
-  for (long long c0 = begin; c0 < end; c0 += chunk) {
-    const long long c1 = std::min(end, c0 + chunk);
-    const auto m = static_cast<std::size_t>(c1 - c0);
-    rows.assign(m, std::string());
-    orows.assign(m, std::string());
-    tallies.assign(m, Tally{});
-#pragma omp parallel for schedule(dynamic, 1) num_threads(nt)
-    for (long long k = c0; k < c1; ++k) {
-      const auto slot = static_cast<std::size_t>(k - c0);
-      const long long gi = grid_index(k);
-      const double v = c.param.value(gi);
-      const M map = std::get<M>(maps::make_map(c.system, sets_with(c.sets, c.param.name, v)));
-      const std::vector<State> ics = point_ics<State>(c, entry, gi);
-      for (int j = 0; j < static_cast<int>(ics.size()); ++j) {
-        State fin;
-        one_orbit(c, map, v, j, ics[static_cast<std::size_t>(j)], fin, rows[slot], orows[slot], tallies[slot]);
-      }
-      progress.advance();
-    }
-    for (std::size_t s = 0; s < m; ++s) {
-      points.write(rows[s]);
-      if (orbits) orbits->write(orows[s]);
-      tally.merge(tallies[s]);
-    }
-  }
+  // Independent grid values: computed in parallel, written in grid order.
+  ordered_parallel(
+      begin, end, nt,
+      [&](long long k, Slot& sl) {
+        const long long gi = grid_index(k);
+        const double v = c.param.value(gi);
+        const M map = std::get<M>(maps::make_map(c.system, sets_with(c.sets, c.param.name, v)));
+        const std::vector<State> ics = point_ics<State>(c, entry, gi);
+        for (int j = 0; j < static_cast<int>(ics.size()); ++j) {
+          State fin;
+          one_orbit(c, map, v, j, ics[static_cast<std::size_t>(j)], fin, sl.rows, sl.orows, sl.tally);
+        }
+        progress.advance();
+      },
+      [&](const Slot& sl) {
+        points.write(sl.rows);
+        if (orbits) orbits->write(sl.orows);
+        tally.merge(sl.tally);
+      });
   return tally;
 }
 
@@ -374,78 +463,57 @@ Tally scan_typed(const ScanConfig& c, const MapInfo& entry, AtomicFile& out, Ato
   Progress progress("scan2d", end - begin);
   const int nt = nthreads(c.threads);
   Tally tally;
-  const long long chunk = std::max<long long>(64, 16LL * nt);
-  std::vector<std::string> rows, srows;
-  std::vector<Tally> tallies;
-  for (long long c0 = begin; c0 < end; c0 += chunk) {
-    const long long c1 = std::min(end, c0 + chunk);
-    const auto m = static_cast<std::size_t>(c1 - c0);
-    rows.assign(m, std::string());
-    srows.assign(m, std::string());
-    tallies.assign(m, Tally{});
-#pragma omp parallel for schedule(dynamic, 1) num_threads(nt)
-    for (long long k = c0; k < c1; ++k) {
-      const auto slot = static_cast<std::size_t>(k - c0);
-      const long long i1 = k / n2, i2 = k % n2;
-      const double v1 = c.param.value(i1), v2 = c.param2.value(i2);
-      std::vector<Assignment> sets = sets_with(sets_with(c.sets, c.param.name, v1), c.param2.name, v2);
-      const M map = std::get<M>(maps::make_map(c.system, sets));
-      auto orb = analysis::orbit(map, x0, c.orbit);
-      Status st = orb.status;
-      std::string msg = orb.message;
-      long long iterations = orb.iterations;
-      analysis::LyapunovResult ly;
-      if (st == Status::ok) {
-        ly = analysis::lyapunov_spectrum(map, orb.final_state, c.lyap);
-        iterations += ly.iterations;
-        if (ly.status != Status::ok) {
-          st = ly.status;
-          msg = "Lyapunov exponent: " + ly.message;
+  ordered_parallel(
+      begin, end, nt,
+      [&](long long k, Slot& sl) {
+        const long long i1 = k / n2, i2 = k % n2;
+        const double v1 = c.param.value(i1), v2 = c.param2.value(i2);
+        const std::vector<Assignment> sets = sets_with(sets_with(c.sets, c.param.name, v1), c.param2.name, v2);
+        const M map = std::get<M>(maps::make_map(c.system, sets));
+        const Evaluation<M> e = evaluate(map, x0, c.orbit, &c.lyap);
+        progress.advance();
+        sl.tally.add(e.status, e.message.empty() ? e.message
+                                                 : "at " + c.param.name + " = " + format_double(v1) + ", " +
+                                                       c.param2.name + " = " + format_double(v2) + ": " + e.message);
+        std::string& r = sl.rows;
+        std::string& s = sl.orows;
+        // A blank line before each new outer value (gnuplot's grid blocks); the rule depends
+        // only on the global index, so shards concatenate to the unsharded file.
+        if (i2 == 0 && k > 0) {
+          r += '\n';
+          s += '\n';
         }
-      }
-      progress.advance();
-      tallies[slot].add(st, msg.empty() ? msg : "at " + c.param.name + " = " + format_double(v1) + ", " +
-                                                    c.param2.name + " = " + format_double(v2) + ": " + msg);
-      std::string& r = rows[slot];
-      std::string& s = srows[slot];
-      // A blank line before each new outer value (gnuplot's grid blocks); the rule depends
-      // only on the global index, so shards concatenate to the unsharded file.
-      if (i2 == 0 && k > 0) {
-        r += '\n';
+        append_double(s, v1);
+        s += ' ';
+        append_double(s, v2);
+        s += ' ';
+        append_int(s, code(e.status));
+        s += ' ';
+        append_int(s, e.status == Status::ok ? e.orb.period : 0);
+        s += ' ';
+        append_int(s, e.iterations);
         s += '\n';
-      }
-      append_double(s, v1);
-      s += ' ';
-      append_double(s, v2);
-      s += ' ';
-      append_int(s, code(st));
-      s += ' ';
-      append_int(s, st == Status::ok ? orb.period : 0);
-      s += ' ';
-      append_int(s, iterations);
-      s += '\n';
-      if (st != Status::ok) continue;
-      append_double(r, v1);
-      r += ' ';
-      append_double(r, v2);
-      r += ' ';
-      append_int(r, orb.period);
-      for (int i = 0; i < ly.exponents.size(); ++i) {
+        if (e.status != Status::ok) return;
+        append_double(r, v1);
         r += ' ';
-        append_double(r, ly.exponents(i));
-      }
-      for (int i = 0; i < ly.standard_errors.size(); ++i) {
+        append_double(r, v2);
         r += ' ';
-        append_double(r, ly.standard_errors(i));
-      }
-      r += '\n';
-    }
-    for (std::size_t s = 0; s < m; ++s) {
-      out.write(rows[s]);
-      if (status_out) status_out->write(srows[s]);
-      tally.merge(tallies[s]);
-    }
-  }
+        append_int(r, e.orb.period);
+        for (int i = 0; i < e.ly.exponents.size(); ++i) {
+          r += ' ';
+          append_double(r, e.ly.exponents(i));
+        }
+        for (int i = 0; i < e.ly.standard_errors.size(); ++i) {
+          r += ' ';
+          append_double(r, e.ly.standard_errors(i));
+        }
+        r += '\n';
+      },
+      [&](const Slot& sl) {
+        out.write(sl.rows);
+        if (status_out) status_out->write(sl.orows);
+        tally.merge(sl.tally);
+      });
   return tally;
 }
 }  // namespace

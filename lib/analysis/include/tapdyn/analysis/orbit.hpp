@@ -66,6 +66,21 @@ int detect_period(const std::vector<State>& pts, const State& periods, int max_p
   return 0;
 }
 
+namespace detail {
+/// The failure exit of `orbit`, out of line and cold so that the iteration loops keep the
+/// state in registers (building the message inline made the loop spill it; see
+/// docs/performance.md).
+template <class State>
+[[gnu::cold, gnu::noinline]] void orbit_failed(OrbitResult<State>& r, Status s, long long n, const State& last) {
+  r.status = s;
+  r.message = std::string(s == Status::escaped ? "escaped" : "became non-finite") + " at iteration " +
+              std::to_string(n + 1);
+  r.iterations = n + 1;
+  r.points.clear();
+  r.final_state = last;
+}
+}  // namespace detail
+
 /// Iterates `map` from `x0`: `transient` steps dropped, then `record` points kept, the
 /// state checked after every step (escape or non-finite ends the orbit with that status),
 /// and the period of the recorded segment detected.
@@ -80,22 +95,28 @@ OrbitResult<state_t<M>> orbit(const M& map, const state_t<M>& x0, const OrbitOpt
     r.message = "initial condition is not finite or outside the escape radius";
     return r;
   }
-  const long long total = opt.transient + opt.record;
-  r.points.reserve(static_cast<std::size_t>(opt.record));
-  for (long long n = 0; n < total; ++n) {
+  const double radius = opt.escape_radius;
+  // Transient and record in separate loops: the transient loop does nothing but iterate.
+  for (long long n = 0; n < opt.transient; ++n) {
     const State y = map(x);
-    ++r.iterations;
-    if (Status s = check_state(y, opt.escape_radius); s != Status::ok) {
-      r.status = s;
-      r.message = std::string(s == Status::escaped ? "escaped" : "became non-finite") +
-                  " at iteration " + std::to_string(n + 1);
-      r.points.clear();
-      r.final_state = x;
+    if (Status s = check_state(y, radius); s != Status::ok) [[unlikely]] {
+      detail::orbit_failed(r, s, n, x);
       return r;
     }
     x = y;
-    if (n >= opt.transient) r.points.push_back(x);
   }
+  r.points.reserve(static_cast<std::size_t>(opt.record));
+  const long long total = opt.transient + opt.record;
+  for (long long n = opt.transient; n < total; ++n) {
+    const State y = map(x);
+    if (Status s = check_state(y, radius); s != Status::ok) [[unlikely]] {
+      detail::orbit_failed(r, s, n, x);
+      return r;
+    }
+    x = y;
+    r.points.push_back(x);
+  }
+  r.iterations = total;
   r.final_state = x;
   r.period = detect_period(r.points, periods_of(map), opt.max_period, opt.period_tolerance);
   r.status = Status::ok;
