@@ -10,12 +10,26 @@ function(tapdyn_add_tests module)
   set(target tapdyn_${module}_tests)
   add_executable(${target} ${ARG_SOURCES})
   target_link_libraries(${target} PRIVATE tapdyn_test_main ${ARG_LIBS} tapdyn::warnings)
-  foreach(tier unit conformance physics)
-    catch_discover_tests(${target} TEST_SPEC "[${tier}]" TEST_PREFIX "${module}.${tier}."
-      PROPERTIES LABELS ${tier})
+  # Register only the tiers that the sources use (an empty tier makes catch_discover_tests
+  # warn "contains no tests!" on every build).
+  set(tags "")
+  foreach(src ${ARG_SOURCES})
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${src})
+    file(READ ${src} text)
+    string(APPEND tags "${text}")
   endforeach()
-  catch_discover_tests(${target} TEST_SPEC "[slow]" TEST_PREFIX "${module}.slow."
-    PROPERTIES LABELS slow)
+  foreach(tier unit conformance physics)
+    string(FIND "${tags}" "[${tier}]" at)
+    if(at GREATER -1)
+      catch_discover_tests(${target} TEST_SPEC "[${tier}]" TEST_PREFIX "${module}.${tier}."
+        PROPERTIES LABELS ${tier})
+    endif()
+  endforeach()
+  string(FIND "${tags}" "[.slow]" at)
+  if(at GREATER -1)
+    catch_discover_tests(${target} TEST_SPEC "[slow]" TEST_PREFIX "${module}.slow."
+      PROPERTIES LABELS slow)
+  endif()
 endfunction()
 
 tapdyn_add_tests(core
