@@ -11,6 +11,7 @@ add_executable(tapdyn
   continue.cpp
   dem.cpp
   bsr.cpp
+  compare.cpp
   hamiltonian.cpp
   invariants.cpp)
 target_link_libraries(tapdyn PRIVATE tapdyn::pipeline tapdyn::dem tapdyn::bsr tapdyn::hamiltonian GSL::gsl tapdyn::warnings)

@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
       tapdyn::tools::add_systems(app), tapdyn::tools::add_orbit(app),  tapdyn::tools::add_sweep(app),
       tapdyn::tools::add_lyapunov(app), tapdyn::tools::add_scan2d(app), tapdyn::tools::add_merge(app),
       tapdyn::tools::add_periodic(app), tapdyn::tools::add_continue(app),
-      tapdyn::tools::add_dem(app), tapdyn::tools::add_bsr(app),
+      tapdyn::tools::add_dem(app), tapdyn::tools::add_bsr(app), tapdyn::tools::add_compare(app),
       tapdyn::tools::add_hamiltonian(app), tapdyn::tools::add_invariants(app),
   };
   return tapdyn::cli::run_main(app, subs, argc, argv);

@@ -14,6 +14,7 @@ cli::Subcommand add_periodic(CLI::App& app);
 cli::Subcommand add_continue(CLI::App& app);
 cli::Subcommand add_dem(CLI::App& app);
 cli::Subcommand add_bsr(CLI::App& app);
+cli::Subcommand add_compare(CLI::App& app);
 cli::Subcommand add_hamiltonian(CLI::App& app);
 cli::Subcommand add_invariants(CLI::App& app);
 }  // namespace tapdyn::tools

@@ -128,6 +128,7 @@ void rhs(const BsrParams& p, const std::vector<double>& markers, double t, doubl
   const double vd = p.dissipation_velocity;
   const double ext = -p.gravity + pseudo_force(p.floor, t);
   const double kc = p.hyperviscosity * c_hv;
+  const double c2_per_rho = p.interaction ? p.kernel_prefactor() * d * d * d / 3.0 : 0.0;  // D <= 1: an upper bound
   // Face fluxes for faces k−½, k = G .. G + N (face k−½ lies between padded cells k − 1 and k).
   auto& phi = work.rho0;
   auto& psi = work.u0;
@@ -138,8 +139,10 @@ void rhs(const BsrParams& p, const std::vector<double>& markers, double t, doubl
     const std::size_t a = k - 1, b = k;
     const double fr = 0.5 * (work.f[a] + work.f[b]), fu = 0.25 * (u[a] * u[a] + u[b] * u[b]);
     if (std::min(rho[a], rho[b]) < rho_edge) {
-      phi[k] = fr - 0.5 * c_hv * (rho[b] - rho[a]);
-      psi[k] = fu - 0.5 * c_hv * (u[b] - u[a]);
+      // Local Lax–Friedrichs: the local signal speed |u| + c(ρ), c² = K1 d³ ρ/(3 m m0) (D <= 1), of the two cells.
+      const double cl = std::max(std::abs(u[a]), std::abs(u[b])) + std::sqrt(c2_per_rho * std::max({rho[a], rho[b], 0.0}));
+      phi[k] = fr - 0.5 * cl * (rho[b] - rho[a]);
+      psi[k] = fu - 0.5 * cl * (u[b] - u[a]);
     } else {
       phi[k] = fr + kc * (rho[b + 1] - 3.0 * rho[b] + 3.0 * rho[a] - rho[a - 1]);
       psi[k] = fu + kc * (u[b + 1] - 3.0 * u[b] + 3.0 * u[a] - u[a - 1]);
@@ -163,7 +166,7 @@ void rhs(const BsrParams& p, const std::vector<double>& markers, double t, doubl
     }
     const double xi = (static_cast<double>(i) + 0.5) * h;
     double dr = -(phi[k + 1] - phi[k]) / h;
-    double du = -(psi[k + 1] - psi[k]) / h + a + ext;
+    double du = -(psi[k + 1] - psi[k]) / h + a + ext - p.drag * u[k];
     if (p.source_rho) dr += p.source_rho(xi, t);
     if (p.source_u) du += p.source_u(xi, t);
     work.drho[k] = dr;
@@ -173,6 +176,10 @@ void rhs(const BsrParams& p, const std::vector<double>& markers, double t, doubl
 }
 
 }  // namespace
+
+double pair_weight(double w, double restitution, double dissipation_velocity) {
+  return dissipation(w, restitution * restitution, dissipation_velocity);
+}
 
 long long BsrParams::n_cells() const { return static_cast<long long>(std::ceil(height / cell() - 1e-9)); }
 double BsrParams::mass() const { return density * std::numbers::pi * diameter * diameter * diameter / 6.0; }
@@ -190,6 +197,7 @@ void validate(const BsrParams& p) {
     bad("BsrParams::cells_per_radius", static_cast<double>(p.cells_per_radius), "must be in [1, 1000]");
   if (!(p.vacuum_fraction >= 0.0 && p.vacuum_fraction <= p.edge_fraction))
     bad("BsrParams::vacuum_fraction", p.vacuum_fraction, "must be in [0, edge_fraction]");
+  if (!(p.drag >= 0.0 && std::isfinite(p.drag))) bad("BsrParams::drag", p.drag, "must be >= 0");
   if (!(p.dissipation_velocity >= 0.0)) bad("BsrParams::dissipation_velocity", p.dissipation_velocity, "must be >= 0");
   if (!(p.edge_fraction >= 0.0 && p.edge_fraction < 1.0)) bad("BsrParams::edge_fraction", p.edge_fraction, "must be in [0, 1)");
   if (!(p.hyperviscosity >= 0.0 && p.hyperviscosity <= 0.1))
@@ -311,6 +319,65 @@ double mass_coordinate(const BsrState& s, const BsrParams& p, double xi) {
     m += s.rho[i] * std::min(h, xi - lo);
   }
   return m;
+}
+
+RelaxResult relax_column(const BsrParams& p0, const BsrState& start, const RelaxOptions& o) {
+  BsrParams p = p0;
+  p.floor = dem::Floor{};  // fixed floor
+  p.source_u = nullptr;
+  p.source_rho = nullptr;
+  validate(p);
+  if (!(o.duration > 0.0 && std::isfinite(o.duration))) bad("RelaxOptions::duration", o.duration, "must be > 0");
+  if (!(o.drag >= 0.0 && std::isfinite(o.drag))) bad("RelaxOptions::drag", o.drag, "must be >= 0");
+  if (!(o.courant > 0.0 && o.courant <= max_courant)) bad("RelaxOptions::courant", o.courant, "must be in (0, 1]");
+  if (static_cast<long long>(start.rho.size()) != p.n_cells())
+    throw InvalidArgument("relax_column: state has " + std::to_string(start.rho.size()) + " cells; params need " +
+                          std::to_string(p.n_cells()));
+  if (o.drag > 0.0) {
+    p.drag = o.drag;
+  } else {
+    // c(0)² = g H for the hydrostatic column; fundamental ω1 ≈ π c/(2H), critically damped at γ = 2ω1.
+    double top = 0.0;
+    for (std::size_t i = 0; i < start.rho.size(); ++i)
+      if (start.rho[i] > 0.0) top = cell_centre(p, static_cast<long long>(i));
+    const double H = std::max(top, p.diameter);
+    p.drag = 2.0 * std::numbers::pi * std::sqrt(p.gravity * H) / (2.0 * H);
+  }
+  BsrState s = start;
+  s.t = 0.0;
+  std::fill(s.u.begin(), s.u.end(), 0.0);
+  RelaxResult r;
+  r.drag = p.drag;
+  // The column's velocity: cells with ρ >= edge_fraction × max ρ (the thin edge layer above them
+  // carries a negligible mass and a numerical precursor flux; docs/bsr.md).
+  auto umax = [&s, &p]() {
+    double v = 0.0, rmax = 0.0;
+    for (double x : s.rho) rmax = std::max(rmax, x);
+    for (std::size_t i = 0; i < s.u.size(); ++i)
+      if (s.rho[i] >= p.edge_fraction * rmax) v = std::max(v, std::abs(s.u[i]));
+    return v;
+  };
+  while (s.t < o.duration) {
+    advance(s, p, std::min(max_time_step(s, p, o.courant), o.duration - s.t + 1e-300));
+    ++r.steps;
+    for (std::size_t i = 0; i < s.rho.size(); ++i)
+      if (!std::isfinite(s.rho[i]) || !std::isfinite(s.u[i])) {
+        r.status = Status::non_finite;
+        r.time = s.t;
+        r.residual_velocity = umax();
+        r.state = s;
+        return r;
+      }
+  }
+  r.status = Status::ok;
+  r.time = s.t;
+  r.residual_velocity = umax();
+  for (std::size_t i = 0; i < s.rho.size(); ++i) r.kinetic_energy += 0.5 * p.mass() * s.rho[i] * s.u[i] * s.u[i] * p.cell();
+  s.t = 0.0;
+  s.u.assign(s.u.size(), -dem::floor_velocity(p0.floor, 0.0));
+  s.markers = start.markers;
+  r.state = std::move(s);
+  return r;
 }
 
 double RunResult::cell_steps_per_second() const {

@@ -8,6 +8,9 @@ namespace tapdyn::bsr {
 
 CaseSetup build(const dem::DemCase& c, const CaseOptions& o) {
   const dem::DemSetup d = dem::build(c);  // the DEM's validation of every key
+  if (c.initial_gap != 0.0)
+    throw InvalidArgument("initial_gap = " + format_double(c.initial_gap) +
+                          "; the BSR model starts from a packed column at rest: must be 0");
   CaseSetup s;
   s.n_spheres = c.n_spheres;
   BsrParams& p = s.params;
@@ -27,6 +30,13 @@ CaseSetup build(const dem::DemCase& c, const CaseOptions& o) {
   s.options.courant = o.courant;
   validate(s.options);
   s.initial = initial_state(p, c.n_spheres);
+  if (o.relax) {
+    s.relaxation = relax_column(p, s.initial, RelaxOptions{});
+    if (s.relaxation.status == Status::non_finite)
+      throw InvalidArgument("m0 = " + format_double(p.m0) + ": the static column does not relax (non-finite at t = " +
+                            format_double(s.relaxation.time) + " s); choose another m0");
+    s.initial = s.relaxation.state;
+  }
   return s;
 }
 
@@ -47,6 +57,12 @@ void describe(const dem::DemCase& c, const CaseSetup& s, const RunResult& r, Pro
   p.add("bsr.hyperviscosity", s.params.hyperviscosity);
   p.add("bsr.edge_fraction", s.params.edge_fraction);
   p.add("bsr.vacuum_fraction", s.params.vacuum_fraction);
+  p.add("bsr.relax", std::string(s.relaxation.status == Status::not_run ? "false" : "true"));
+  if (s.relaxation.status != Status::not_run) {
+    p.add("bsr.relax_status", std::string(to_string(s.relaxation.status)));
+    p.add("bsr.relax_time", s.relaxation.time);
+    p.add("bsr.relax_residual_velocity", s.relaxation.residual_velocity);
+  }
   p.add("status", std::string(to_string(r.status)));
   p.add("message", r.message);
   p.add("steps", r.steps);

@@ -30,6 +30,7 @@ struct BsrParams {
   double dissipation_velocity = 1.0;  ///< v_D (cm/s): σ(w) of eq. (8) smoothed to tanh(w/v_D); 0: the sign function
   double m0 = 1.0;              ///< dimensionless fitting factor: kernel prefactor K1/(m m0)
   bool interaction = true;      ///< false: the kernel is off (free fall tests)
+  double drag = 0.0;            ///< γ (1/s) of an added drag −γ u (floor frame); 0 except for relax_column (docs/bsr.md)
   dem::Floor floor;             ///< floor motion y0(t); the solver works in the floor frame
   double height = 4.0;          ///< grid top above the floor (cm)
   long long cells_per_radius = 5;  ///< r/h (integer, so the kernel support ±2r falls on grid points)
@@ -67,6 +68,34 @@ double hydrostatic_m0(const BsrParams& p, long long n_spheres);
 /// Column of N spheres at rest in the lab (u = −ẏ0(0⁺) in the floor frame), markers at the centres
 /// (k + ½)d. Throws InvalidArgument if the column (plus one d) does not fit below `height`.
 BsrState initial_state(const BsrParams& p, long long n_spheres);
+
+/// Weight D(w) of a pair with separating speed w (w < 0: approaching): 1 approaching, e² separating,
+/// D = D̄ − ((1 − e²)/2) σ(w), D̄ = (1 + e²)/2, with σ = tanh(w/v_D) for v_D > 0 and the sign function
+/// for v_D = 0 (docs/bsr.md). A binary encounter with this law has restitution e (exactly for v_D = 0).
+double pair_weight(double w, double restitution, double dissipation_velocity);
+
+/// Settings of the relaxation to the discrete static equilibrium (docs/bsr.md, "The static equilibrium").
+struct RelaxOptions {
+  double drag = 0.0;      ///< γ (1/s); 0: 2 ω1 = π √(g H)/H, ω1 the fundamental of the hydrostatic column of height H
+  double duration = 1.0;  ///< relaxation time (s): the slowest (overdamped) mode decays like exp(−ω1² t/γ), ~17 e-folds for Fig. 4
+  double courant = 0.5;
+};
+/// Result of relax_column.
+struct RelaxResult {
+  BsrState state;                   ///< t = 0, u = −ẏ0(0⁺) (at rest in the lab), the start's markers
+  Status status = Status::not_run;  ///< ok, or non_finite if the relaxation blew up
+  double time = 0.0;                ///< relaxation time used (s)
+  double drag = 0.0;                ///< γ used (1/s)
+  double residual_velocity = 0.0;   ///< max|u| over cells with ρ >= edge_fraction × max ρ at the end (cm/s)
+  double kinetic_energy = 0.0;      ///< ½ m Σ ρ u² h at the end (erg)
+  long long steps = 0;
+};
+/// The static equilibrium of the discrete model: from `start` (cells of p; usually initial_state),
+/// integrates with a fixed floor, no source terms and the drag −γ u for `duration`, then sets the
+/// column at rest. Why not a direct solve of A_i = g: the antisymmetric kernel sum annihilates the
+/// checkerboard (−1)^i, so that linear system is singular in the interior; the scheme's
+/// hyperviscosity selects the smooth member (docs/bsr.md, section 1).
+RelaxResult relax_column(const BsrParams& p, const BsrState& start, const RelaxOptions& o);
 
 /// Fastest signal speed max|u| + c, c = √(K1 ρmax d³ D̄/(3 m m0)) the long-wave sound speed (cm/s).
 double signal_speed(const BsrState& s, const BsrParams& p);

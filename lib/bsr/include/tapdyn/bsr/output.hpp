@@ -17,6 +17,7 @@ struct CaseOptions {
   double courant = 0.5;                ///< Courant number of the step
   double height = 0.0;                 ///< grid top (cm); 0: N d + 2 cm
   double dissipation_velocity = 1.0;   ///< v_D (cm/s)
+  bool relax = true;                   ///< start from the relaxed static equilibrium (relax_column), not from ρ0 (H)
 };
 /// Calls v(name, ref, help) for every field.
 template <class V>
@@ -26,6 +27,7 @@ void visit_fields(CaseOptions& o, V&& v) {
   v("courant", o.courant, "Courant number of the time step, <= 1");
   v("height", o.height, "grid top above the floor (cm); 0: N d + 2 cm");
   v("dissipation_velocity", o.dissipation_velocity, "v_D (cm/s) of the smoothed dissipation switch");
+  v("relax", o.relax, "start from the relaxed static equilibrium (true) or from the linear profile (false)");
 }
 
 struct CaseSetup {
@@ -33,8 +35,10 @@ struct CaseSetup {
   BsrState initial;
   RunOptions options;
   long long n_spheres = 0;
+  RelaxResult relaxation;  ///< status not_run when CaseOptions::relax is false
 };
 /// Builds the continuum run of a case (the DEM's validation applies: InvalidArgument naming the key).
+/// The BSR column starts packed and at rest: a case with initial_gap != 0 is refused (InvalidArgument).
 CaseSetup build(const dem::DemCase& c, const CaseOptions& o);
 
 /// Adds the case, the solver settings and the references to a provenance block.

@@ -1,0 +1,67 @@
+// SPDX-License-Identifier: MIT
+// tapdyn bsr and tapdyn compare from the command line: a smoke run, and bad input (exit 2, one
+// line naming the problem, no output directory left behind).
+#include <filesystem>
+
+#include "pipeline/support.hpp"
+#include "support/catch.hpp"
+#include "tools/run.hpp"
+
+using tapdyn::testing::run_tapdyn;
+using tapdyn::testing::TempDir;
+namespace fs = std::filesystem;
+
+namespace {
+const std::string fig4 = std::string(" --case '") + TAPDYN_SOURCE_DIR + "/data/cases/fig4.toml'";
+// Three spheres, 0.02 s, a coarse grid: a smoke run of a second or so.
+const std::string small = fig4 + " --set n_spheres=3 --set duration=0.02";
+const std::string tiny = small + " --cells-per-radius 2 --height 2";
+}  // namespace
+
+TEST_CASE("tapdyn compare and tapdyn bsr run a tiny case and write their files", "[unit]") {
+  TempDir d("bsr_cli_ok");
+  const auto c = run_tapdyn("compare" + tiny + " -o '" + d.file("cmp") + "'");
+  INFO(c.err);
+  CHECK(c.status == 0);
+  CHECK(c.out.find("max S / d") != std::string::npos);
+  for (const char* f : {"separation.dat", "ke.dat", "summary.dat", "dem_trajectories.dat", "bsr_markers.dat"})
+    CHECK(fs::exists(d.path / "cmp" / f));
+  const auto b = run_tapdyn("bsr" + tiny + " -o '" + d.file("bsr") + "'");
+  INFO(b.err);
+  CHECK(b.status == 0);
+  for (const char* f : {"markers.dat", "energy.dat", "fields.dat"}) CHECK(fs::exists(d.path / "bsr" / f));
+}
+
+TEST_CASE("tapdyn compare and tapdyn bsr: bad input is one line, exit 2, nothing written", "[unit]") {
+  TempDir d("bsr_cli_bad");
+  struct Case {
+    const char* args;
+    const char* says;
+  };
+  const Case cases[] = {
+      {" --cells-per-radius 0", "cells_per_radius = 0"},
+      {" --cells-per-radius -3", "cells_per_radius = -3"},
+      {" --courant 2", "courant = 2"},
+      {" --courant 0", "courant = 0"},
+      {" --set initial_gap=0.01", "initial_gap"},
+      {" --m0 -1", "m0 = -1"},
+  };
+  for (const char* sub : {"compare", "bsr"}) {
+    for (const auto& c : cases) {
+      const std::string out = d.file(std::string(sub) + "_out");
+      const std::string args = std::string(sub) + small + c.args + " -o '" + out + "'";
+      CAPTURE(args);
+      const auto r = run_tapdyn(args);
+      CAPTURE(r.err);
+      CHECK(r.status == 2);
+      CHECK(r.err_lines() == 1);
+      CHECK(r.err.find(c.says) != std::string::npos);
+      CHECK_FALSE(fs::exists(out));
+    }
+  }
+  const auto f = run_tapdyn("compare" + tiny + " --fit-m0 --fit-low 2 -o '" + d.file("fit") + "'");
+  CHECK(f.status == 2);
+  CHECK(f.err_lines() == 1);
+  CHECK(f.err.find("fit bracket") != std::string::npos);
+  for (const auto& e : fs::directory_iterator(d.path)) FAIL("stray file " << e.path());
+}

@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: MIT
+// tapdyn compare: the DEM and the BSR model on one case (paper Figs. 4-6), S(t) of eq. (10), KE/KE_max, m0 fit.
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "subcommands.hpp"
+#include "tapdyn/bsr/compare.hpp"
+#include "tapdyn/core/error.hpp"
+#include "tapdyn/core/gnuplot.hpp"
+
+namespace tapdyn::tools {
+
+cli::Subcommand add_compare(CLI::App& app) {
+  struct Flags {
+    std::string case_file;
+    std::vector<std::string> sets;
+    std::string dir;
+    bool plot = false;
+    bsr::CaseOptions options;
+    bsr::FitOptions fit;
+  };
+  auto f = std::make_shared<Flags>();
+  auto* sub = app.add_subcommand("compare", "DEM against the BSR continuum model on one case: S(t) (eq. 10), KE, m0 fit");
+  sub->footer("Example: tapdyn compare --case data/cases/fig4.toml -o out/cmp4 --fit-m0 --plot\n"
+              "Writes separation.dat (t, S, S/d), ke.dat (KE and KE/KE_max of both), dem_trajectories.dat,\n"
+              "bsr_markers.dat, summary.dat (m0, max S/d, misfit, KE agreement) and with --fit-m0 fit.dat;\n"
+              "--plot adds compare_trajectories.png and compare_ke.png (docs/bsr.md). Exit 1 if the BSR run\n"
+              "fails numerically (the records up to the failure are written).");
+  sub->add_option("--case", f->case_file, "case file (TOML, as for tapdyn dem); default: the built-in Fig. 6 case")
+      ->type_name("FILE");
+  sub->add_option("--set", f->sets, "KEY=VALUE: override a case key (repeatable)")->type_name("KEY=VALUE");
+  sub->add_option("-o,--output", f->dir, "output directory (created if missing)")->required()->type_name("DIR");
+  sub->add_flag("--plot", f->plot, "also draw compare_trajectories.png and compare_ke.png (gnuplot, pngcairo)");
+  sub->add_flag("--fit-m0", f->fit.enabled, "fit m0 (Brent on ln m0, GSL) to minimise the RMS trajectory misfit");
+  sub->add_option("--fit-low", f->fit.low, "fit bracket: lower factor of the starting m0 (default 0.25)");
+  sub->add_option("--fit-high", f->fit.high, "fit bracket: upper factor of the starting m0 (default 4)");
+  sub->add_option("--m0", f->options.m0, "kernel factor m0 (dimensionless; the fit's start); 0: hydrostatic value");
+  sub->add_option("--cells-per-radius", f->options.cells_per_radius, "grid cells per sphere radius (default 5)");
+  sub->add_option("--courant", f->options.courant, "Courant number, in (0, 1] (default 0.5)");
+  sub->add_option("--height", f->options.height, "grid top (cm); 0: N d + 2 cm");
+  sub->add_option("--dissipation-velocity", f->options.dissipation_velocity, "v_D (cm/s) of the smoothed switch (default 1)");
+  return {sub, [f]() {
+            dem::DemCase c = f->case_file.empty() ? dem::DemCase{} : dem::load_case(f->case_file);
+            for (const auto& s : f->sets) dem::apply_setting(c, s);
+            if (f->plot) require_gnuplot();
+            const std::filesystem::path dir(f->dir);
+            {
+              std::filesystem::path probe = std::filesystem::absolute(dir);
+              while (!std::filesystem::exists(probe) && probe.has_parent_path() && probe != probe.parent_path())
+                probe = probe.parent_path();
+              if (!std::filesystem::is_directory(probe))
+                throw IoError("output directory '" + f->dir + "': '" + probe.string() + "' is not a directory");
+              check_writable((probe / ".tapdyn-probe").string(), "output directory");
+            }
+            const bsr::Comparison r = bsr::compare(c, f->options, f->fit);
+            std::cout << bsr::summary(r);
+            std::error_code ec;
+            std::filesystem::create_directories(dir, ec);
+            if (ec) throw IoError("cannot create output directory '" + f->dir + "': " + ec.message());
+            Provenance p{"compare", cli::command_line(), {}, {}};
+            bsr::describe(c, r.setup, r.bsr, p);
+            for (const auto& file : bsr::write_comparison(c, r, p, f->dir)) cli::inform("compare", "wrote " + file);
+            if (f->plot)
+              for (const auto& png : bsr::plot_comparison(c, r, f->dir)) cli::inform("compare", "wrote " + png);
+            if (r.bsr.status != Status::ok) {
+              cli::inform("compare", "error: BSR run: " + r.bsr.message);
+              return cli::exit_failure;
+            }
+            return cli::exit_ok;
+          }};
+}
+
+}  // namespace tapdyn::tools
