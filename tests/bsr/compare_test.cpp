@@ -86,22 +86,32 @@ TEST_CASE("compare: S(t) equals an independent recomputation from the two writte
 }
 
 TEST_CASE("compare: the fitted m0 is a real minimum of the misfit", "[physics]") {
-  const auto c = tiny_case();
+  // A case with a known answer: a column on a fixed floor started from the linear profile (H) of
+  // height N d (relax = false). (H) is the continuum equilibrium only at m0 = m0_hyd; at any other m0
+  // the column expands or contracts and the markers leave the DEM's resting centres, so the misfit
+  // has an interior minimum. (Measured at 0.445 m0_hyd, misfit 0.82 d: a 3-sphere column, 3 d tall,
+  // is all edge for a kernel of reach 2d, where (H) is not the equilibrium.)
+  auto c = tiny_case();
+  c.floor = "fixed";
+  c.duration = 0.1;
   FitOptions f;
   f.enabled = true;
   f.low = 0.3;
   f.high = 3.0;
-  f.scan_points = 7;
-  const Comparison r = compare(c, tiny_options(), f);
+  f.scan_points = 9;
+  CaseOptions o = tiny_options();
+  o.relax = false;
+  const Comparison r = compare(c, o, f);
   INFO(r.fit.message);
   REQUIRE(r.fit.status == tapdyn::Status::ok);
   // The misfit at m0·(1 ± δ) is no smaller: δ = 0.05 is well above the tolerance 1e-3 on ln m0.
-  // Measured (2026-12-13): m0 3.92e5 -> 1.71e5, misfit 0.636 d; 0.641 and 0.656 at ∓5%.
+  // Measured (2026-12-13): m0 3.92e5 -> 1.742e5 (13 Brent iterations), misfit 0.8213 d; 0.8286 and
+  // 0.8379 at ∓5%.
   const auto dem_run = r.dem;
-  const double at = misfit_at(c, tiny_options(), dem_run, r.fit.m0);
-  const double lo = misfit_at(c, tiny_options(), dem_run, r.fit.m0 * 0.95);
-  const double hi = misfit_at(c, tiny_options(), dem_run, r.fit.m0 * 1.05);
-  CAPTURE(r.fit.m0_start, r.fit.m0, at, lo, hi, r.fit.iterations);
+  const double at = misfit_at(c, o, dem_run, r.fit.m0);
+  const double lo = misfit_at(c, o, dem_run, r.fit.m0 * 0.95);
+  const double hi = misfit_at(c, o, dem_run, r.fit.m0 * 1.05);
+  CAPTURE(r.fit.m0_start, r.fit.m0, at, lo, hi, r.fit.iterations, r.fit.evaluated_m0, r.fit.evaluated_misfit);
   CHECK(std::abs(at - r.fit.misfit) < 1e-12 * std::max(1.0, at));  // deterministic re-evaluation
   CHECK(at <= lo);
   CHECK(at <= hi);

@@ -139,8 +139,13 @@ void rhs(const BsrParams& p, const std::vector<double>& markers, double t, doubl
     const std::size_t a = k - 1, b = k;
     const double fr = 0.5 * (work.f[a] + work.f[b]), fu = 0.25 * (u[a] * u[a] + u[b] * u[b]);
     if (std::min(rho[a], rho[b]) < rho_edge) {
-      // Local Lax–Friedrichs: the local signal speed |u| + c(ρ), c² = K1 d³ ρ/(3 m m0) (D <= 1), of the two cells.
-      const double cl = std::max(std::abs(u[a]), std::abs(u[b])) + std::sqrt(c2_per_rho * std::max({rho[a], rho[b], 0.0}));
+      // Local Lax–Friedrichs with the signal speed of the kernel's reach: |u| + c(ρ̂), c² = K1 d³ ρ̂/(3 m m0)
+      // (D <= 1), ρ̂ the largest density within 2r of the face (the force on a thin edge layer comes from
+      // the mass within 2r, so a purely local c(ρ) would underestimate its speed; docs/bsr.md).
+      double rho_hat = 0.0;
+      for (std::size_t q = a - static_cast<std::size_t>(J) + 1; q <= b + static_cast<std::size_t>(J) - 1; ++q)
+        rho_hat = std::max(rho_hat, rho[q]);
+      const double cl = std::max(std::abs(u[a]), std::abs(u[b])) + std::sqrt(c2_per_rho * rho_hat);
       phi[k] = fr - 0.5 * cl * (rho[b] - rho[a]);
       psi[k] = fu - 0.5 * cl * (u[b] - u[a]);
     } else {
