@@ -30,7 +30,7 @@ cli::Subcommand add_bsr(CLI::App& app) {
   sub->add_option("--cells-per-radius", f->options.cells_per_radius, "grid cells per sphere radius");
   sub->add_option("--courant", f->options.courant, "Courant number, <= 1");
   sub->add_option("--height", f->options.height, "grid top (cm); 0: N d + 2 cm");
-  sub->add_option("--dissipation-velocity", f->options.dissipation_velocity, "v_D (cm/s)");
+  sub->add_option("--dissipation-velocity", f->options.dissipation_velocity, "v_D (cm/s) of the smoothed switch (default 0.1)");
   return {sub, [f]() {
             dem::DemCase c = f->case_file.empty() ? dem::DemCase{} : dem::load_case(f->case_file);
             for (const auto& s : f->sets) dem::apply_setting(c, s);

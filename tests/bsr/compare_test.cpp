@@ -89,7 +89,7 @@ TEST_CASE("compare: the fitted m0 is a real minimum of the misfit", "[physics]")
   // A case with a known answer: a column on a fixed floor started from the linear profile (H) of
   // height N d (relax = false). (H) is the continuum equilibrium only at m0 = m0_hyd; at any other m0
   // the column expands or contracts and the markers leave the DEM's resting centres, so the misfit
-  // has an interior minimum. (Measured at 0.445 m0_hyd, misfit 0.82 d: a 3-sphere column, 3 d tall,
+  // has an interior minimum. (Measured at 0.44 m0_hyd, misfit 0.81 d: a 3-sphere column, 3 d tall,
   // is all edge for a kernel of reach 2d, where (H) is not the equilibrium.)
   auto c = tiny_case();
   c.floor = "fixed";
@@ -105,8 +105,8 @@ TEST_CASE("compare: the fitted m0 is a real minimum of the misfit", "[physics]")
   INFO(r.fit.message);
   REQUIRE(r.fit.status == tapdyn::Status::ok);
   // The misfit at m0·(1 ± δ) is no smaller: δ = 0.05 is well above the tolerance 1e-3 on ln m0.
-  // Measured (2026-12-13): m0 3.92e5 -> 1.742e5 (13 Brent iterations), misfit 0.8213 d; 0.8286 and
-  // 0.8379 at ∓5%.
+  // Measured (2026-12-13, v_D = 0.1 cm/s): m0 3.92e5 -> 1.723e5 (12 Brent iterations), misfit 0.8130 d;
+  // 0.8216 and 0.8289 at ∓5%.
   const auto dem_run = r.dem;
   const double at = misfit_at(c, o, dem_run, r.fit.m0);
   const double lo = misfit_at(c, o, dem_run, r.fit.m0 * 0.95);

@@ -91,7 +91,12 @@ void separation(const std::vector<double>& times, const std::vector<double>& dem
 double misfit_at(const dem::DemCase& c, const CaseOptions& o, const dem::RunResult& dem_run, double m0) {
   CaseOptions oo = o;
   oo.m0 = m0;
-  CaseSetup s = build(c, oo);
+  CaseSetup s;
+  try {
+    s = build(c, oo);
+  } catch (const InvalidArgument&) {
+    return 10.0;  // the column does not relax at this m0: counted as 10 d everywhere (the penalty below)
+  }
   std::vector<double> t, y;
   dem_table(dem_run, c.n_spheres, t, y);
   const RunResult r = run_bsr(s, dem_interval(t), t.back());
@@ -102,13 +107,17 @@ double misfit_at(const dem::DemCase& c, const CaseOptions& o, const dem::RunResu
   return std::sqrt((ss + 100.0 * missing) / static_cast<double>(t.size() * N));
 }
 
-Comparison compare(const dem::DemCase& c, const CaseOptions& o, const FitOptions& fit) {
+Comparison compare(const dem::DemCase& c, const CaseOptions& o_in, const FitOptions& fit) {
   if (fit.enabled && !(fit.low > 0.0 && fit.low < 1.0 && fit.high > 1.0 && std::isfinite(fit.high)))
     throw InvalidArgument("fit bracket [" + format_double(fit.low) + ", " + format_double(fit.high) +
                           "] x m0; must satisfy 0 < low < 1 < high");
   if (fit.enabled && fit.scan_points < 3)
     throw InvalidArgument("fit scan_points = " + std::to_string(fit.scan_points) + "; must be >= 3");
   Comparison out;
+  CaseOptions o = o_in;
+  // Room for the tallest column of the fit: the hydrostatic height scales like m0^(−1/2).
+  if (fit.enabled && o.height == 0.0)
+    o.height = static_cast<double>(c.n_spheres) * c.diameter / std::sqrt(fit.low) + 2.0;
   out.setup = build(c, o);  // validates the case and the BSR options before the DEM runs
   out.dem = run_dem(c);
   std::vector<double> t, y;
@@ -327,11 +336,11 @@ std::vector<std::string> plot_comparison(const dem::DemCase& c, const Comparison
     s += "set lmargin at screen 0.1\nset rmargin at screen 0.97\n";
     s += "set origin 0,0.3\nset size 1,0.7\nset tmargin at screen 0.93\nset bmargin at screen 0.36\n";
     s += "set title " + gnuplot_quote(c.title + ": DEM (solid) and BSR (dashed), m0 = " + format_double(r.setup.params.m0)) + "\n";
-    s += "set ylabel 'y (cm)'\nset format x ''\nset key top left\nset autoscale xfix\n";
+    s += "set ylabel 'y (cm)'\nset format x ''\nset key top left\nset autoscale xfix\nset offsets 0, 0, graph 0.15, 0\n";
     s += "plot for [k=2:" + std::to_string(n + 1) + "] " + dt + " using 1:k with lines lw 1.2 lc rgb '#102040' title (k==2 ? 'DEM' : ''), \\\n";
     s += "     for [k=3:" + std::to_string(n + 2) + "] " + bm + " using 1:k with lines lw 1.2 dt 2 lc rgb '#c03020' title (k==3 ? 'BSR' : ''), \\\n";
     s += "     " + bm + " using 1:2 with lines lw 1 lc rgb '#808080' title 'floor'\n";
-    s += "unset title\nset tmargin at screen 0.33\nset bmargin at screen 0.08\nset format x '%g'\n";
+    s += "unset title\nset offsets 0, 0, 0, 0\nset tmargin at screen 0.33\nset bmargin at screen 0.08\nset format x '%g'\n";
     s += "set xlabel 't (s)'\nset ylabel 'S / d'\nset key off\n";
     s += "plot " + sp + " using 1:3 with lines lw 1.5 lc rgb '#207020'\nunset multiplot\n";
     written.push_back(dir + "/compare_trajectories.png");
