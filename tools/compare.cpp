@@ -26,7 +26,8 @@ cli::Subcommand add_compare(CLI::App& app) {
               "Writes separation.dat (t, S, S/d), ke.dat (KE and KE/KE_max of both), dem_trajectories.dat,\n"
               "bsr_markers.dat, summary.dat (m0, max S/d, misfit, KE agreement) and with --fit-m0 fit.dat;\n"
               "--plot adds compare_trajectories.png and compare_ke.png (docs/bsr.md). Exit 1 if the BSR run\n"
-              "fails numerically (the records up to the failure are written).");
+              "fails numerically (the records up to the failure are written), or if the DEM run does (nothing\n"
+              "written).");
   sub->add_option("--case", f->case_file, "case file (TOML, as for tapdyn dem); default: the built-in Fig. 6 case")
       ->type_name("FILE");
   sub->add_option("--set", f->sets, "KEY=VALUE: override a case key (repeatable)")->type_name("KEY=VALUE");
@@ -54,6 +55,10 @@ cli::Subcommand add_compare(CLI::App& app) {
               check_writable((probe / ".tapdyn-probe").string(), "output directory");
             }
             const bsr::Comparison r = bsr::compare(c, f->options, f->fit);
+            if (r.dem.status != Status::ok) {
+              cli::inform("compare", "error: DEM run: " + r.dem.message + "; nothing written");
+              return cli::exit_failure;
+            }
             std::cout << bsr::summary(r);
             std::error_code ec;
             std::filesystem::create_directories(dir, ec);

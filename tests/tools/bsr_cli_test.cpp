@@ -65,3 +65,13 @@ TEST_CASE("tapdyn compare and tapdyn bsr: bad input is one line, exit 2, nothing
   CHECK(f.err.find("fit bracket") != std::string::npos);
   for (const auto& e : fs::directory_iterator(d.path)) FAIL("stray file " << e.path());
 }
+
+TEST_CASE("tapdyn compare: a DEM that fails numerically is exit 1 with its status, nothing written", "[unit]") {
+  TempDir d("bsr_cli_demfail");
+  // A fixed DEM step of 3e-4 s breaks the 1% overlap limit at the first contact.
+  const auto r = run_tapdyn("compare" + tiny + " --set dt=3e-4 -o '" + d.file("out") + "'");
+  CAPTURE(r.err);
+  CHECK(r.status == 1);
+  CHECK(r.err.find("overlap limit exceeded") != std::string::npos);
+  CHECK_FALSE(fs::exists(d.file("out")));
+}

@@ -20,9 +20,7 @@ dem::RunResult run_dem(const dem::DemCase& c) {
   dem::RunOptions opt = d.options;
   opt.record_trajectories = true;
   opt.record_samples = true;
-  dem::RunResult r = dem::run(d.params, d.y0, d.v0, opt);
-  if (r.status != Status::ok) throw InvalidArgument("compare: the DEM run failed: " + r.message);
-  return r;
+  return dem::run(d.params, d.y0, d.v0, opt);
 }
 
 /// DEM output times and heights (rows of N), from the flattened (t, y_1..y_N, v_1..v_N) records.
@@ -120,6 +118,7 @@ Comparison compare(const dem::DemCase& c, const CaseOptions& o_in, const FitOpti
     o.height = static_cast<double>(c.n_spheres) * c.diameter / std::sqrt(fit.low) + 2.0;
   out.setup = build(c, o);  // validates the case and the BSR options before the DEM runs
   out.dem = run_dem(c);
+  if (out.dem.status != Status::ok) return out;  // a numerical failure of the DEM: nothing to compare
   std::vector<double> t, y;
   dem_table(out.dem, c.n_spheres, t, y);
   CaseOptions chosen = o;

@@ -58,7 +58,8 @@ double misfit_at(const dem::DemCase& c, const CaseOptions& o, const dem::RunResu
 /// Runs the DEM and the BSR on the case (the BSR sampled at the DEM's output times), optionally
 /// fitting m0 first. When fitting with CaseOptions::height = 0 the grid top is N d/√low + 2 cm, room
 /// for the tallest hydrostatic column of the bracket; an m0 whose column does not relax counts as a
-/// misfit of 10 d. Throws InvalidArgument for bad settings or a case the BSR does not support.
+/// misfit of 10 d. If the DEM run fails numerically (Comparison::dem.status != ok) nothing else is
+/// computed. Throws InvalidArgument for bad settings or a case the BSR does not support.
 Comparison compare(const dem::DemCase& c, const CaseOptions& o, const FitOptions& fit);
 
 /// Writes separation.dat, ke.dat, summary.dat (and fit.dat when fitted) into `dir`, plus the DEM
