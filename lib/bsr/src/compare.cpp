@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "tapdyn/core/error.hpp"
@@ -334,7 +335,9 @@ std::vector<std::string> plot_comparison(const dem::DemCase& c, const Comparison
     std::string s = "set datafile commentschars '#'\nset multiplot\n";
     s += "set lmargin at screen 0.1\nset rmargin at screen 0.97\n";
     s += "set origin 0,0.3\nset size 1,0.7\nset tmargin at screen 0.93\nset bmargin at screen 0.36\n";
-    s += "set title " + gnuplot_quote(c.title + ": DEM (solid) and BSR (dashed), m0 = " + format_double(r.setup.params.m0)) + "\n";
+    char m0[32];
+    std::snprintf(m0, sizeof m0, "%.4g", r.setup.params.m0);  // the title only; the files hold every digit
+    s += "set title " + gnuplot_quote(c.title + ": DEM (solid) and BSR (dashed), m0 = " + m0) + "\n";
     s += "set ylabel 'y (cm)'\nset format x ''\nset key top left\nset autoscale xfix\nset offsets 0, 0, graph 0.15, 0\n";
     s += "plot for [k=2:" + std::to_string(n + 1) + "] " + dt + " using 1:k with lines lw 1.2 lc rgb '#102040' title (k==2 ? 'DEM' : ''), \\\n";
     s += "     for [k=3:" + std::to_string(n + 2) + "] " + bm + " using 1:k with lines lw 1.2 dt 2 lc rgb '#c03020' title (k==3 ? 'BSR' : ''), \\\n";
