@@ -39,7 +39,7 @@ tapdyn_add_tests(pipeline
   SOURCES pipeline/sweep_test.cpp pipeline/scan2d_test.cpp pipeline/merge_test.cpp
   LIBS tapdyn::pipeline)
 tapdyn_add_tests(tools
-  SOURCES tools/cli_test.cpp tools/golden_test.cpp tools/hamiltonian_cli_test.cpp
+  SOURCES tools/cli_test.cpp tools/golden_test.cpp tools/hamiltonian_cli_test.cpp tools/flows_cli_test.cpp
   LIBS tapdyn::core)
 target_compile_definitions(tapdyn_tools_tests PRIVATE
   TAPDYN_EXE="$<TARGET_FILE:tapdyn>"
@@ -61,5 +61,5 @@ tapdyn_add_tests(bsr
   LIBS tapdyn::bsr tapdyn::dem tapdyn::core)
 tapdyn_add_tests(flows
   SOURCES flows/systems_test.cpp flows/poincare_test.cpp flows/lyapunov_test.cpp
-          flows/dimension_test.cpp
+          flows/dimension_test.cpp flows/catalogue_test.cpp
   LIBS tapdyn::flows tapdyn::analysis tapdyn::maps)

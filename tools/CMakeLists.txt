@@ -12,6 +12,8 @@ add_executable(tapdyn
   dem.cpp
   bsr.cpp
   hamiltonian.cpp
-  invariants.cpp)
-target_link_libraries(tapdyn PRIVATE tapdyn::pipeline tapdyn::dem tapdyn::bsr tapdyn::hamiltonian GSL::gsl tapdyn::warnings)
+  invariants.cpp
+  poincare.cpp
+  dimension.cpp)
+target_link_libraries(tapdyn PRIVATE tapdyn::pipeline tapdyn::dem tapdyn::bsr tapdyn::hamiltonian tapdyn::flows GSL::gsl tapdyn::warnings)
 install(TARGETS tapdyn RUNTIME DESTINATION bin)

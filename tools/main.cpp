@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
       tapdyn::tools::add_periodic(app), tapdyn::tools::add_continue(app),
       tapdyn::tools::add_dem(app), tapdyn::tools::add_bsr(app),
       tapdyn::tools::add_hamiltonian(app), tapdyn::tools::add_invariants(app),
+      tapdyn::tools::add_poincare(app), tapdyn::tools::add_dimension(app),
   };
   return tapdyn::cli::run_main(app, subs, argc, argv);
 }

@@ -16,4 +16,6 @@ cli::Subcommand add_dem(CLI::App& app);
 cli::Subcommand add_bsr(CLI::App& app);
 cli::Subcommand add_hamiltonian(CLI::App& app);
 cli::Subcommand add_invariants(CLI::App& app);
+cli::Subcommand add_poincare(CLI::App& app);
+cli::Subcommand add_dimension(CLI::App& app);
 }  // namespace tapdyn::tools

@@ -2,9 +2,11 @@
 // tapdyn sweep: orbit diagram of a map over one parameter.
 #include <memory>
 
+#include "flow_flags.hpp"
 #include "subcommands.hpp"
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/maps/catalogue.hpp"
+#include "tapdyn/pipeline/flow_sweep.hpp"
 #include "tapdyn/pipeline/plots.hpp"
 #include "tapdyn/pipeline/sweep.hpp"
 
@@ -16,7 +18,65 @@ struct SweepFlags {
   pipeline::SweepConfig config;
   std::string param, shard = "1/1", orbits, plot_var;
   long long seed = 1;
+  IntegratorFlags integ;
+  SectionFlags section;
 };
+
+/// `tapdyn sweep` on a flow: section points versus the parameter (lib/pipeline flow_sweep).
+int run_flow(SweepFlags& f, CLI::App& sub) {
+  for (const char* flag : {"--record", "--random-ics", "--seed", "--lyapunov", "--lyapunov-iterations",
+                           "--lyapunov-transient", "--exponents", "--warm-start", "--descending", "--orbits",
+                           "--max-period", "--period-tolerance", "--escape-radius"})
+    if (sub.get_option(flag)->count() > 0)
+      throw InvalidArgument(std::string(flag) + " applies to map sweeps; " + f.sys.system +
+                            " is a flow (use --crossings, --transient, --plane/--strobe, --time)");
+  pipeline::FlowSweepConfig c;
+  c.system = f.sys.system;
+  c.sets = f.sys.assignments();
+  c.ics = f.sys.initial_conditions();
+  c.param = parse_param_range(f.param, "--param");
+  c.shard = parse_shard(f.shard, "--shard");
+  c.threads = f.sys.threads;
+  std::vector<Assignment> at_from = c.sets;
+  at_from.push_back({c.param.name, c.param.from});
+  const auto& e = flows::find_flow(c.system);
+  bool known = false;
+  for (const auto& p : e.parameters) known = known || p.name == c.param.name;
+  if (!known) at_from.pop_back();  // validate() names the unknown parameter
+  const auto flow = flows::make_flow(c.system, at_from);
+  f.section.transient = sub.get_option("--transient")->count() > 0 ? f.config.orbit.transient : 100;
+  c.section = f.section.request(flow, f.integ.get());
+  pipeline::validate(c);
+  int var = e.variables.size() > 1 ? 1 : 0;
+  if (c.section.plane) {
+    // Default picture: the first variable not across the plane.
+    int across = 0;
+    c.section.plane->normal.cwiseAbs().maxCoeff(&across);
+    var = across == 0 ? 1 : 0;
+  }
+  if (!f.plot_var.empty()) {
+    var = -1;
+    for (std::size_t i = 0; i < e.variables.size(); ++i)
+      if (e.variables[i] == f.plot_var) var = static_cast<int>(i);
+    if (var < 0) throw InvalidArgument("--plot-var '" + f.plot_var + "' is not a variable of " + e.name);
+  }
+  cli::check_outputs(f.sys);
+  AtomicFile out(f.sys.output);
+  const auto summary = pipeline::run_flow_sweep(c, Provenance{"sweep", cli::command_line(), {}, {}}, out);
+  out.commit();
+  std::string msg = std::to_string(summary.orbits) + " orbits: " + std::to_string(summary.ok) + " ok, " +
+                    std::to_string(summary.short_of_crossings) + " short of crossings, " + std::to_string(summary.failed) +
+                    " failed";
+  if (!summary.first_failure.empty()) msg += " (first: " + summary.first_failure + ")";
+  cli::inform("sweep", msg);
+  if (f.sys.output != "-") cli::inform("sweep", "wrote " + f.sys.output);
+  if (!f.sys.plot.empty()) {
+    pipeline::plot_orbit_diagram(f.sys.output, f.sys.plot, e.name + " section points", c.param.name,
+                                 e.variables[static_cast<std::size_t>(var)], 6 + var, 0);
+    cli::inform("sweep", "wrote " + f.sys.plot);
+  }
+  return cli::exit_ok;
+}
 }  // namespace
 
 cli::Subcommand add_sweep(CLI::App& app) {
@@ -24,7 +84,10 @@ cli::Subcommand add_sweep(CLI::App& app) {
   auto* sub = app.add_subcommand("sweep", "orbit diagram: recorded points of each orbit over a parameter grid");
   sub->footer(
       "Example: tapdyn sweep --system com-map --param gamma=0:20:2000 --lyapunov -o sweep.dat --plot sweep.png\n"
-      "Rows: one per recorded point of each orbit whose status is ok; --orbits lists every orbit's status.");
+      "Rows: one per recorded point of each orbit whose status is ok; --orbits lists every orbit's status.\n"
+      "Flows: tapdyn sweep --system rossler --param c=2:6:200 --plane x=0 --direction - --crossings 50 -o r.dat\n"
+      "  rows: PARAM ic crossing t direction <variables>, every crossing after --transient (default 100 crossings);\n"
+      "  each orbit starts from its --ic at t = 0; the header counts orbits short of crossings within --time.");
   cli::add_system_flags(*sub, f->sys);
   sub->add_option("--param", f->param, "swept parameter and grid NAME=FROM:TO:COUNT[:log]")
       ->required()->type_name("NAME=FROM:TO:COUNT");
@@ -43,9 +106,16 @@ cli::Subcommand add_sweep(CLI::App& app) {
   sub->add_option("--orbits", f->orbits, "also write the per-orbit table (status, period, iterations)")
       ->type_name("FILE");
   sub->add_option("--plot-var", f->plot_var, "variable drawn by --plot (default: the system's usual one)");
+  f->section.add(*sub, 100);
+  f->integ.add(*sub);
   cli::add_output_flags(*sub, f->sys, "points file");
   cli::add_thread_flag(*sub, f->sys);
-  return {sub, [f]() {
+  return {sub, [f, sub]() {
+            if (flows::is_flow(f->sys.system)) return run_flow(*f, *sub);
+            for (const char* flag : {"--plane", "--strobe", "--direction", "--crossings", "--time", "--interior-samples",
+                                     "--stepper", "--rtol", "--atol", "--initial-dt", "--max-dt"})
+              if (sub->get_option(flag)->count() > 0)
+                throw InvalidArgument(std::string(flag) + " applies to flows; " + f->sys.system + " is a map");
             pipeline::SweepConfig& c = f->config;
             c.system = f->sys.system;
             c.sets = f->sys.assignments();

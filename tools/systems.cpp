@@ -5,6 +5,7 @@
 
 #include "subcommands.hpp"
 #include "tapdyn/core/number.hpp"
+#include "tapdyn/flows/catalogue.hpp"
 #include "tapdyn/maps/catalogue.hpp"
 
 namespace tapdyn::tools {
@@ -24,11 +25,28 @@ cli::Subcommand add_systems(CLI::App& app) {
   sub->add_option("name", *name, "system to describe");
   return {sub, [name]() {
             if (name->empty()) {
-              for (const auto& e : maps::map_catalogue()) {
-                std::cout << e.name << std::string(e.name.size() < 15 ? 15 - e.name.size() : 1, ' ')
-                          << e.description << "\n";
-              }
+              const auto pad = [](const std::string& n) { return std::string(n.size() < 17 ? 17 - n.size() : 1, ' '); };
+              for (const auto& e : maps::map_catalogue()) std::cout << e.name << pad(e.name) << "map   " << e.description << "\n";
+              for (const auto& e : flows::flow_catalogue())
+                std::cout << e.name << pad(e.name) << "flow  " << e.description << "\n";
               std::cout << "\n'tapdyn systems NAME' shows variables, parameters, ranges and units.\n";
+              return cli::exit_ok;
+            }
+            if (flows::is_flow(*name)) {
+              const auto& e = flows::find_flow(*name);
+              std::cout << e.name << " (flow): " << e.description << "\n  source: " << e.source << "\n  variables:";
+              for (const auto& v : e.variables) std::cout << " " << v;
+              std::cout << "\n  default initial condition:";
+              for (double v : e.default_ic) std::cout << " " << format_double(v);
+              if (e.parameters.empty()) {
+                std::cout << "\n  parameters: none\n";
+              } else {
+                std::cout << "\n  parameters (--set NAME=VALUE; default, allowed interval, units):\n";
+                print_params(e.parameters);
+              }
+              if (e.forced) std::cout << "  periodically forced: period 2 pi/omega; --strobe PHASE samples it once per period\n";
+              if (!e.divergence.empty())
+                std::cout << "  div f = " << e.divergence << " (constant): the full Lyapunov spectrum sums to it\n";
               return cli::exit_ok;
             }
             const auto& e = maps::find_map(*name);

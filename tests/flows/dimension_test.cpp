@@ -12,6 +12,7 @@ using namespace tapdyn::analysis;
 
 TEST_CASE("correlation dimension options and input are validated", "[unit]") {
   CHECK_THROWS_WITH(validate(CorrelationDimensionOptions{.radii = 2}), Catch::Contains("radii"));
+  CHECK_THROWS_WITH(validate(CorrelationDimensionOptions{.fit_max_fraction = 0.0}), Catch::Contains("fit_max_fraction"));
   CHECK_THROWS_AS(correlation_dimension({Eigen::VectorXd::Zero(2)}), InvalidArgument);
   CHECK_THROWS_AS(correlation_dimension({Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(3)}), InvalidArgument);
 }
@@ -40,6 +41,12 @@ TEST_CASE("Henon attractor: correlation dimension 1.21", "[physics]") {
   REQUIRE(r.status == Status::ok);
   CAPTURE(r.dimension, r.standard_error, r.fit_r_min, r.fit_r_max);
   // Grassberger & Procaccia, Physica D 9, 189 (1983): 1.21 ± 0.01; issue tolerance 0.05
-  // allows for the finite sample (2·10⁴ points) and the automatic choice of fit window.
+  // allows for the finite sample (2·10⁴ points) and the automatic choice of fit window: the
+  // local slope of the Hénon attractor oscillates by about ±0.04 inside the window (lacunarity),
+  // much more than the fit's own standard error (docs/poincare.md: measured 1.198 ± 0.003).
   CHECK_THAT(r.dimension, WithinAbs(1.21, 0.05));
+  // The window obeys the selection rules: enough pairs, below fit_max_fraction of the diagonal.
+  const CorrelationDimensionOptions o{};
+  CHECK(r.pairs[static_cast<std::size_t>(r.fit_begin)] >= o.min_pairs);
+  CHECK(r.fit_r_max <= o.fit_max_fraction * r.radius.back() / o.r_max_fraction * (1 + 1e-12));
 }

@@ -45,6 +45,7 @@ void validate(const CorrelationDimensionOptions& o) {
   if (o.theiler < 0) fail("theiler", static_cast<double>(o.theiler), ">= 0");
   if (o.fit_points < 3 || o.fit_points > o.radii) fail("fit_points", o.fit_points, "in [3, radii]");
   if (o.min_pairs < 1) fail("min_pairs", static_cast<double>(o.min_pairs), ">= 1");
+  if (!(o.fit_max_fraction > 0.0 && o.fit_max_fraction <= 1.0)) fail("fit_max_fraction", o.fit_max_fraction, "in (0, 1]");
 }
 
 CorrelationDimensionResult correlation_dimension(const std::vector<Eigen::VectorXd>& points,
@@ -107,14 +108,36 @@ CorrelationDimensionResult correlation_dimension(const std::vector<Eigen::Vector
     r.pairs.push_back(cum);
     r.correlation.push_back(static_cast<double>(cum) / total);
   }
-  // Sliding least-squares fit of ln C on ln r; keep the window with the smallest residual.
-  double best = std::numeric_limits<double>::infinity();
+  // Scaling region: among windows of f consecutive radii whose first radius has at least
+  // min_pairs pairs (counting noise) and whose last radius is at most fit_max_fraction of the
+  // diagonal (finite-size bias), the one whose local slopes d ln C / d ln r between
+  // neighbouring radii are most nearly constant (smallest max − min): the plateau of the local
+  // slope. D₂ is the least-squares slope of ln C on ln r over that window.
   const int f = o.fit_points;
+  const double r_fit_max = o.fit_max_fraction * diag * (1.0 + 1e-12);
+  std::vector<double> lr(static_cast<std::size_t>(m)), lc(static_cast<std::size_t>(m));
+  for (int k = 0; k < m; ++k) {
+    lr[static_cast<std::size_t>(k)] = std::log(r.radius[static_cast<std::size_t>(k)]);
+    lc[static_cast<std::size_t>(k)] = r.pairs[static_cast<std::size_t>(k)] > 0
+                                          ? std::log(r.correlation[static_cast<std::size_t>(k)])
+                                          : -std::numeric_limits<double>::infinity();
+  }
+  double best = std::numeric_limits<double>::infinity();
   for (int b = 0; b + f <= m; ++b) {
     if (r.pairs[static_cast<std::size_t>(b)] < o.min_pairs) continue;
+    if (r.radius[static_cast<std::size_t>(b + f - 1)] > r_fit_max) break;
+    double lo_s = std::numeric_limits<double>::infinity(), hi_s = -lo_s;
+    for (int k = b; k + 1 < b + f; ++k) {
+      const auto u = static_cast<std::size_t>(k);
+      const double slope_k = (lc[u + 1] - lc[u]) / (lr[u + 1] - lr[u]);
+      lo_s = std::min(lo_s, slope_k);
+      hi_s = std::max(hi_s, slope_k);
+    }
+    const double spread = hi_s - lo_s;
+    if (!(spread < best)) continue;
     double sx = 0, sy = 0, sxx = 0, sxy = 0;
     for (int k = b; k < b + f; ++k) {
-      const double x = std::log(r.radius[static_cast<std::size_t>(k)]), y = std::log(r.correlation[static_cast<std::size_t>(k)]);
+      const double x = lr[static_cast<std::size_t>(k)], y = lc[static_cast<std::size_t>(k)];
       sx += x;
       sy += y;
       sxx += x * x;
@@ -124,22 +147,22 @@ CorrelationDimensionResult correlation_dimension(const std::vector<Eigen::Vector
     const double slope = (fn * sxy - sx * sy) / den, icpt = (sy - slope * sx) / fn;
     double ss = 0;
     for (int k = b; k < b + f; ++k) {
-      const double x = std::log(r.radius[static_cast<std::size_t>(k)]), y = std::log(r.correlation[static_cast<std::size_t>(k)]);
+      const double x = lr[static_cast<std::size_t>(k)], y = lc[static_cast<std::size_t>(k)];
       ss += (y - icpt - slope * x) * (y - icpt - slope * x);
     }
-    if (ss < best) {
-      best = ss;
-      r.dimension = slope;
-      r.standard_error = std::sqrt(ss / (fn - 2.0) * fn / den);
-      r.fit_begin = b;
-      r.fit_r_min = r.radius[static_cast<std::size_t>(b)];
-      r.fit_r_max = r.radius[static_cast<std::size_t>(b + f - 1)];
-    }
+    best = spread;
+    r.dimension = slope;
+    r.standard_error = std::sqrt(ss / (fn - 2.0) * fn / den);
+    r.slope_spread = spread;
+    r.fit_begin = b;
+    r.fit_r_min = r.radius[static_cast<std::size_t>(b)];
+    r.fit_r_max = r.radius[static_cast<std::size_t>(b + f - 1)];
   }
   if (!std::isfinite(best)) {
     r.status = Status::not_converged;
-    r.message = "no window of " + std::to_string(f) + " radii has at least " + std::to_string(o.min_pairs) +
-                " pairs; use more points or larger radii";
+    r.message = "no window of " + std::to_string(f) + " radii below " + format_double(o.fit_max_fraction) +
+                " of the diagonal has at least " + std::to_string(o.min_pairs) +
+                " pairs; use more points, a larger --fit-max-fraction or fewer --fit-points";
     return r;
   }
   r.status = Status::ok;

@@ -43,6 +43,8 @@ struct Crossing {
   Eigen::VectorXd state;            ///< state on the section (NaN if none)
   double time = std::numeric_limits<double>::quiet_NaN();  ///< absolute time of the crossing
   int direction = 0;                ///< +1 if n·x increases through c, −1 if it decreases
+  bool timed_out = false;           ///< true if the status is not ok because max_time ran out
+                                    ///< (false: the integrator failed or the state is non-finite)
 };
 
 namespace detail {
@@ -82,8 +84,12 @@ class PoincareMap {
     // A start on the section (as after a previous crossing) takes its sign from the flow.
     bool have_prev = std::abs(g_prev) > 1e-9 * scale;
     const int n = options_.interior_samples + 1;
+    bool failed = false;
     while (s.time() < t0 + options_.max_time) {
-      if (!s.step()) break;
+      if (!s.step()) {
+        failed = true;
+        break;
+      }
       const double ta = s.previous_time(), tb = s.time();
       double t_prev = ta;
       for (int i = 1; i <= n; ++i) {
@@ -104,7 +110,12 @@ class PoincareMap {
           // image is ≈ |dg/dt|·time_tolerance·step, far below the integrator's own error.
           const double tol = options_.time_tolerance * (ti - t_prev);
           const double tr = detail::brent_root(gt, t_prev, ti, g_prev, gi, tol);
-          if (tr > t0 + options_.max_time) break;
+          if (tr > t0 + options_.max_time) {
+            c.timed_out = true;
+            c.status = Status::non_finite;
+            c.state = State::Constant(std::numeric_limits<double>::quiet_NaN());
+            return c;
+          }
           c.state = s.state_at(tr);
           c.time = tr;
           c.direction = dir;
@@ -116,6 +127,7 @@ class PoincareMap {
       }
     }
     c.status = Status::non_finite;
+    c.timed_out = !failed;
     c.state = State::Constant(std::numeric_limits<double>::quiet_NaN());
     return c;
   }

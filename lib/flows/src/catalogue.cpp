@@ -1,0 +1,411 @@
+// SPDX-License-Identifier: MIT
+#include "tapdyn/flows/catalogue.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <exception>
+#include <limits>
+#include <numbers>
+
+#include "tapdyn/core/error.hpp"
+#include "tapdyn/core/number.hpp"
+
+namespace tapdyn::flows {
+
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+using maps::ParameterInfo;
+
+ParameterInfo param(std::string name, double def, double lo, double hi, bool lo_open, bool hi_open,
+                    std::string units, std::string help) {
+  return ParameterInfo{std::move(name), def, lo, hi, lo_open, hi_open, std::move(units), std::move(help)};
+}
+
+/// Pointers to the fields of each flow, in the order of its FlowInfo::parameters.
+std::vector<double*> fields(Lorenz& f) { return {&f.sigma, &f.rho, &f.beta}; }
+std::vector<double*> fields(Rossler& f) { return {&f.a, &f.b, &f.c}; }
+std::vector<double*> fields(Duffing& f) { return {&f.delta, &f.alpha, &f.beta, &f.gamma, &f.omega}; }
+std::vector<double*> fields(Pendulum& f) { return {&f.q, &f.f, &f.omega}; }
+std::vector<double*> fields(HenonHeiles&) { return {}; }
+
+std::vector<FlowInfo> build_catalogue() {
+  std::vector<FlowInfo> c;
+  const Lorenz lo{};
+  c.push_back(FlowInfo{
+      "lorenz",
+      "Lorenz flow x' = sigma (y - x), y' = x (rho - z) - y, z' = x y - beta z",
+      "E. N. Lorenz, J. Atmos. Sci. 20, 130 (1963)",
+      {"x", "y", "z"},
+      {param("sigma", lo.sigma, 0, inf, true, false, "1", "Prandtl number"),
+       param("rho", lo.rho, -inf, inf, false, false, "1", "reduced Rayleigh number"),
+       param("beta", lo.beta, 0, inf, true, false, "1", "geometric factor")},
+      {1.0, 1.0, 1.0},
+      false,
+      "-(sigma + 1 + beta)"});
+  const Rossler ro{};
+  c.push_back(FlowInfo{
+      "rossler",
+      "Rossler flow x' = -y - z, y' = x + a y, z' = b + z (x - c)",
+      "O. E. Rossler, Phys. Lett. A 57, 397 (1976)",
+      {"x", "y", "z"},
+      {param("a", ro.a, -inf, inf, false, false, "1", "a"), param("b", ro.b, -inf, inf, false, false, "1", "b"),
+       param("c", ro.c, -inf, inf, false, false, "1", "c")},
+      {1.0, 1.0, 0.0},
+      false,
+      ""});
+  const Duffing du{};
+  c.push_back(FlowInfo{
+      "duffing",
+      "forced Duffing oscillator x' = v, v' = -delta v - alpha x - beta x^3 + gamma cos(omega t)",
+      "Guckenheimer & Holmes, Nonlinear Oscillations (1983), sec. 2.2",
+      {"x", "v"},
+      {param("delta", du.delta, -inf, inf, false, false, "1", "damping"),
+       param("alpha", du.alpha, -inf, inf, false, false, "1", "linear stiffness"),
+       param("beta", du.beta, -inf, inf, false, false, "1", "cubic stiffness"),
+       param("gamma", du.gamma, -inf, inf, false, false, "1", "forcing amplitude"),
+       param("omega", du.omega, 0, inf, true, false, "rad/time", "forcing angular frequency (period 2 pi/omega)")},
+      {1.0, 0.0},
+      true,
+      "-delta"});
+  const Pendulum pe{};
+  c.push_back(FlowInfo{
+      "pendulum",
+      "driven damped pendulum theta' = w, w' = -q w - sin theta + f cos(omega t) (theta unwrapped)",
+      "G. L. Baker, J. P. Gollub, Chaotic Dynamics (CUP 1996)",
+      {"theta", "w"},
+      {param("q", pe.q, -inf, inf, false, false, "1", "damping"),
+       param("f", pe.f, -inf, inf, false, false, "1", "forcing amplitude"),
+       param("omega", pe.omega, 0, inf, true, false, "rad/time", "forcing angular frequency (period 2 pi/omega)")},
+      {0.2, 0.0},
+      true,
+      "-q"});
+  c.push_back(FlowInfo{
+      "henon-heiles",
+      "Henon-Heiles Hamiltonian H = (px^2 + py^2 + x^2 + y^2)/2 + x^2 y - y^3/3 (energy conserved)",
+      "M. Henon, C. Heiles, Astron. J. 69, 73 (1964)",
+      {"x", "y", "px", "py"},
+      {},
+      // E = 1/8: px = sqrt(2E - py^2 - y^2 + 2 y^3/3) at x = 0, y = 0.1, py = 0.
+      {0.0, 0.1, std::sqrt(0.25 - 0.01 + 2.0 * 0.001 / 3.0), 0.0},
+      false,
+      "0"});
+  return c;
+}
+
+const std::vector<FlowInfo>& storage() {
+  static const std::vector<FlowInfo> c = build_catalogue();
+  return c;
+}
+
+template <std::size_t I = 0>
+AnyFlow default_by_index(std::size_t i) {
+  if constexpr (I < std::variant_size_v<AnyFlow>) {
+    if (i == I) return AnyFlow(std::in_place_index<I>);
+    return default_by_index<I + 1>(i);
+  } else {
+    return AnyFlow{};
+  }
+}
+
+std::string known_names() {
+  std::string s;
+  for (const auto& e : storage()) s += (s.empty() ? "" : ", ") + e.name;
+  return s;
+}
+
+std::string variable_list(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& n : v) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+}  // namespace
+
+std::span<const FlowInfo> flow_catalogue() { return storage(); }
+
+bool is_flow(std::string_view name) {
+  for (const auto& e : storage())
+    if (e.name == name) return true;
+  return false;
+}
+
+const FlowInfo& find_flow(std::string_view name) {
+  for (const auto& e : storage())
+    if (e.name == name) return e;
+  throw InvalidArgument("unknown flow '" + std::string(name) + "'; known: " + known_names());
+}
+
+const FlowInfo& info(const AnyFlow& f) { return storage()[f.index()]; }
+
+AnyFlow make_flow(std::string_view name, std::span<const Assignment> sets) {
+  const FlowInfo& entry = find_flow(name);
+  AnyFlow f = default_by_index(static_cast<std::size_t>(&entry - storage().data()));
+  std::visit([&](auto& ff) {
+    auto fl = fields(ff);
+    for (const auto& a : sets) {
+      std::size_t k = 0;
+      while (k < entry.parameters.size() && entry.parameters[k].name != a.name) ++k;
+      if (k == entry.parameters.size()) {
+        std::string known;
+        for (const auto& p : entry.parameters) known += (known.empty() ? "" : ", ") + p.name;
+        throw InvalidArgument("unknown parameter '" + a.name + "' of system " + entry.name +
+                              "; known: " + (known.empty() ? "none" : known));
+      }
+      const auto& p = entry.parameters[k];
+      if (!p.allows(a.value))
+        throw InvalidArgument(entry.name + " parameter " + p.name + " = " + format_double(a.value) + "; must be in " +
+                              p.interval() + " (" + p.help + ")");
+      *fl[k] = a.value;
+    }
+  }, f);
+  return f;
+}
+
+std::vector<Assignment> parameters(const AnyFlow& f) {
+  const FlowInfo& entry = info(f);
+  AnyFlow copy = f;
+  std::vector<Assignment> out;
+  std::visit([&](auto& ff) {
+    auto fl = fields(ff);
+    for (std::size_t i = 0; i < fl.size(); ++i) out.push_back({entry.parameters[i].name, *fl[i]});
+  }, copy);
+  return out;
+}
+
+int dimension(const AnyFlow& f) {
+  return std::visit([](const auto& ff) { return static_cast<int>(std::decay_t<decltype(ff)>::State::RowsAtCompileTime); }, f);
+}
+
+double forcing_period(const AnyFlow& f) {
+  return std::visit([](const auto& ff) -> double {
+    if constexpr (periodically_forced<std::decay_t<decltype(ff)>>) {
+      return ff.period();
+    } else {
+      throw InvalidArgument("--strobe needs a periodically forced flow (duffing, pendulum); use --plane");
+    }
+  }, f);
+}
+
+double divergence(const AnyFlow& f, const Eigen::VectorXd& x, double t) {
+  return std::visit([&](const auto& ff) {
+    using F = std::decay_t<decltype(ff)>;
+    const typename F::State s = x;
+    return flow_jacobian(ff, s, t).trace();
+  }, f);
+}
+
+Plane parse_plane(std::string_view text, const std::vector<std::string>& variables) {
+  const std::string whole(text);
+  const auto fail = [&](const std::string& what) {
+    throw InvalidArgument("--plane '" + whole + "': " + what +
+                          "; expected a linear equation in " + variable_list(variables) + ", e.g. '" +
+                          variables.back() + "=1' or '2*" + variables.front() + "-" + variables.back() + "=0'");
+  };
+  const auto eq = whole.find('=');
+  if (eq == std::string::npos) fail("no '='");
+  if (whole.find('=', eq + 1) != std::string::npos) fail("more than one '='");
+  Plane p;
+  p.normal = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(variables.size()));
+  double constant = 0.0;  // Σ constants moved to the left: n·x + constant = 0
+  for (int side = 0; side < 2; ++side) {
+    const std::string s = side == 0 ? whole.substr(0, eq) : whole.substr(eq + 1);
+    const double side_sign = side == 0 ? 1.0 : -1.0;
+    std::size_t i = 0;
+    int terms = 0;
+    const auto skip = [&] {
+      while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i]))) ++i;
+    };
+    skip();
+    while (i < s.size()) {
+      double sign = 1.0;
+      bool had_sign = false;
+      while (i < s.size() && (s[i] == '+' || s[i] == '-')) {
+        if (s[i] == '-') sign = -sign;
+        had_sign = true;
+        ++i;
+        skip();
+      }
+      if (terms > 0 && !had_sign) {
+        const unsigned char ch = static_cast<unsigned char>(s[i]);
+        fail(std::isalnum(ch) || ch == '.' || ch == '_' ? "terms must be joined by + or -"
+                                                        : "unexpected '" + s.substr(i, 1) + "'");
+      }
+      if (i >= s.size()) fail("missing term after a sign");
+      double coef = 1.0;
+      bool has_number = false;
+      if (std::isdigit(static_cast<unsigned char>(s[i])) || s[i] == '.') {
+        const char* begin = s.c_str() + i;
+        char* end = nullptr;
+        coef = std::strtod(begin, &end);
+        if (end == begin || !std::isfinite(coef)) fail("bad number at '" + s.substr(i) + "'");
+        i += static_cast<std::size_t>(end - begin);
+        has_number = true;
+        skip();
+        if (i < s.size() && s[i] == '*') {
+          ++i;
+          skip();
+          if (i >= s.size() || !(std::isalpha(static_cast<unsigned char>(s[i])) || s[i] == '_'))
+            fail("a variable name must follow '*'");
+        }
+      }
+      if (i < s.size() && (std::isalpha(static_cast<unsigned char>(s[i])) || s[i] == '_')) {
+        std::size_t j = i;
+        while (j < s.size() && (std::isalnum(static_cast<unsigned char>(s[j])) || s[j] == '_')) ++j;
+        const std::string name = s.substr(i, j - i);
+        std::size_t k = 0;
+        while (k < variables.size() && variables[k] != name) ++k;
+        if (k == variables.size()) fail("unknown variable '" + name + "'");
+        p.normal(static_cast<Eigen::Index>(k)) += side_sign * sign * coef;
+        i = j;
+      } else if (has_number) {
+        constant += side_sign * sign * coef;
+      } else {
+        fail("unexpected '" + s.substr(i, 1) + "'");
+      }
+      ++terms;
+      skip();
+    }
+    if (terms == 0) fail(side == 0 ? "empty left side" : "empty right side");
+  }
+  if (!(p.normal.norm() > 0.0)) fail("the normal (coefficients of the variables) is zero");
+  p.offset = 0.0 - constant;  // not -constant: no "-0" for a zero offset
+  return p;
+}
+
+void validate(const SectionRequest& r, const AnyFlow& f) {
+  const FlowInfo& e = info(f);
+  if (r.plane.has_value() == r.strobe_phase.has_value())
+    throw InvalidArgument("give exactly one of --plane EXPR and --strobe PHASE");
+  if (r.plane) {
+    if (r.plane->normal.size() != dimension(f))
+      throw InvalidArgument("plane normal has " + std::to_string(r.plane->normal.size()) + " components; " + e.name +
+                            " has " + std::to_string(dimension(f)) + " variables");
+    if (!(r.plane->normal.norm() > 0.0) || !r.plane->normal.allFinite() || !std::isfinite(r.plane->offset))
+      throw InvalidArgument("plane normal must be finite and non-zero");
+  }
+  if (r.strobe_phase) {
+    if (!std::isfinite(*r.strobe_phase)) throw InvalidArgument("--strobe = " + format_double(*r.strobe_phase) + "; must be finite");
+    (void)forcing_period(f);
+  }
+  if (r.crossings < 1) throw InvalidArgument("--crossings = " + std::to_string(r.crossings) + "; must be >= 1");
+  if (r.transient < 0) throw InvalidArgument("--transient = " + std::to_string(r.transient) + "; must be >= 0");
+  if (!(r.time_limit > 0.0) || !std::isfinite(r.time_limit))
+    throw InvalidArgument("--time = " + format_double(r.time_limit) + "; must be finite and > 0");
+  SectionOptions o = r.options;
+  o.max_time = 1.0;
+  validate(o);
+}
+
+namespace {
+
+template <class F>
+SectionRun section_of(const F& f, const Eigen::VectorXd& ic, const SectionRequest& r) {
+  using State = state_t<F>;
+  SectionRun run;
+  State x = ic;
+  double t = r.t0;
+  const double t_end = r.t0 + r.time_limit;
+  const long long wanted = r.transient + r.crossings;
+  const auto record = [&](Crossing c) {
+    ++run.found;
+    if (run.found > r.transient) run.points.push_back(std::move(c));
+  };
+  try {
+    if (r.plane) {
+      const State n = r.plane->normal;
+      while (run.found < wanted) {
+        SectionOptions o = r.options;
+        o.max_time = t_end - t;
+        if (!(o.max_time > 0.0)) {
+          run.status = Status::not_converged;
+          break;
+        }
+        const PoincareMap<F> pm(f, n, r.plane->offset, o);
+        Crossing c = pm.next(x, t);
+        if (c.status != Status::ok) {
+          run.status = c.timed_out ? Status::not_converged : Status::non_finite;
+          if (!c.timed_out) run.message = "integration failed (step underflow or non-finite state) after t = " + format_double(t);
+          break;
+        }
+        x = c.state;
+        t = c.time;
+        record(std::move(c));
+      }
+    } else {
+      if constexpr (periodically_forced<F>) {
+        const double period = f.period();
+        double phase = std::fmod(*r.strobe_phase, 2.0 * std::numbers::pi);
+        if (phase < 0) phase += 2.0 * std::numbers::pi;
+        const double t_phi = phase / (2.0 * std::numbers::pi) * period;
+        // First sample time strictly after t0: t_phi + k T.
+        long long k = static_cast<long long>(std::floor((r.t0 - t_phi) / period)) + 1;
+        while (run.found < wanted) {
+          const double tk = t_phi + static_cast<double>(k) * period;
+          if (tk > t_end) {
+            run.status = Status::not_converged;
+            break;
+          }
+          detail::integrate_to(f, x, t, tk, r.options.integrator);
+          t = tk;
+          if (!x.allFinite()) {
+            run.status = Status::non_finite;
+            run.message = "state became non-finite before t = " + format_double(tk);
+            break;
+          }
+          Crossing c;
+          c.status = Status::ok;
+          c.state = x;
+          c.time = tk;
+          c.direction = 1;
+          record(std::move(c));
+          ++k;
+        }
+      }
+    }
+  } catch (const InvalidArgument&) {
+    throw;
+  } catch (const std::exception& e) {
+    run.status = Status::non_finite;
+    run.message = std::string("integrator failed after t = ") + format_double(t) + ": " + e.what();
+  }
+  if (run.found >= wanted) run.status = Status::ok;
+  if (run.status == Status::not_converged)
+    run.message = "found " + std::to_string(run.points.size()) + " of " + std::to_string(r.crossings) +
+                  " crossings within the time limit (" + std::to_string(run.found) +
+                  " in all, transient included); the orbit may not reach the section";
+  return run;
+}
+
+}  // namespace
+
+SectionRun run_section(const AnyFlow& f, const Eigen::VectorXd& ic, const SectionRequest& r) {
+  validate(r, f);
+  if (ic.size() != dimension(f))
+    throw InvalidArgument("initial condition has " + std::to_string(ic.size()) + " values; " + info(f).name + " needs " +
+                          std::to_string(dimension(f)));
+  return std::visit([&](const auto& ff) { return section_of(ff, ic, r); }, f);
+}
+
+FlowLyapunovResult lyapunov(const AnyFlow& f, const Eigen::VectorXd& ic, const FlowLyapunovOptions& o) {
+  if (ic.size() != dimension(f))
+    throw InvalidArgument("initial condition has " + std::to_string(ic.size()) + " values; " + info(f).name + " needs " +
+                          std::to_string(dimension(f)));
+  return std::visit([&](const auto& ff) {
+    using F = std::decay_t<decltype(ff)>;
+    validate(o, dimension_v<F>);
+    try {
+      return flow_lyapunov_spectrum(ff, state_t<F>(ic), o);
+    } catch (const InvalidArgument&) {
+      throw;
+    } catch (const std::exception& e) {
+      FlowLyapunovResult r;
+      r.status = Status::non_finite;
+      r.message = std::string("integrator failed: ") + e.what();
+      return r;
+    }
+  }, f);
+}
+
+}  // namespace tapdyn::flows

@@ -1,0 +1,150 @@
+// SPDX-License-Identifier: MIT
+#include "tapdyn/pipeline/flow_sweep.hpp"
+
+#include <omp.h>
+
+#include <exception>
+
+#include "tapdyn/core/error.hpp"
+#include "tapdyn/core/number.hpp"
+
+namespace tapdyn::pipeline {
+
+namespace {
+std::vector<Assignment> with_param(const FlowSweepConfig& c, double v) {
+  std::vector<Assignment> s = c.sets;
+  s.push_back({c.param.name, v});
+  return s;
+}
+std::vector<std::vector<double>> effective(const FlowSweepConfig& c) {
+  if (!c.ics.empty()) return c.ics;
+  return {flows::find_flow(c.system).default_ic};
+}
+}  // namespace
+
+void validate(const FlowSweepConfig& c) {
+  const auto& e = flows::find_flow(c.system);
+  bool known = false;
+  for (const auto& p : e.parameters) known = known || p.name == c.param.name;
+  if (!known) {
+    std::string names;
+    for (const auto& p : e.parameters) names += (names.empty() ? "" : ", ") + p.name;
+    throw InvalidArgument("--param: unknown parameter '" + c.param.name + "' of flow " + e.name +
+                          "; known: " + (names.empty() ? "none" : names));
+  }
+  for (const auto& a : c.sets)
+    if (a.name == c.param.name)
+      throw InvalidArgument("parameter '" + a.name + "' is swept by --param; do not --set it too");
+  // The grid lies between its endpoints and every interval is convex: checking both suffices.
+  const auto f0 = flows::make_flow(c.system, with_param(c, c.param.from));
+  (void)flows::make_flow(c.system, with_param(c, c.param.to));
+  for (const auto& ic : effective(c))
+    if (static_cast<int>(ic.size()) != flows::dimension(f0))
+      throw InvalidArgument("--ic has " + std::to_string(ic.size()) + " values; " + e.name + " needs " +
+                            std::to_string(flows::dimension(f0)));
+  flows::validate(c.section, f0);
+  if (c.threads < 0) throw InvalidArgument("--threads = " + std::to_string(c.threads) + "; must be >= 0");
+}
+
+std::vector<std::string> flow_sweep_columns(const FlowSweepConfig& c) {
+  std::vector<std::string> cols{c.param.name, "ic", "crossing", "t", "direction"};
+  for (const auto& v : flows::find_flow(c.system).variables) cols.push_back(v);
+  return cols;
+}
+
+FlowSweepSummary run_flow_sweep(const FlowSweepConfig& c, Provenance p, AtomicFile& out) {
+  validate(c);
+  const auto& e = flows::find_flow(c.system);
+  const auto ics = effective(c);
+  const long long begin = c.shard.begin(c.param.count), end = c.shard.end(c.param.count);
+  const long long n = end - begin;
+  std::vector<std::string> rows(static_cast<std::size_t>(n));
+  // Per grid value and IC: 0 ok, 1 short of crossings (time limit), 2 failed; and the message.
+  std::vector<std::vector<int>> outcome(static_cast<std::size_t>(n));
+  std::vector<std::vector<std::string>> messages(static_cast<std::size_t>(n));
+  std::string error;  // an exception inside the parallel region (rethrown after it)
+  const int nt = c.threads > 0 ? c.threads : omp_get_max_threads();
+#pragma omp parallel for schedule(dynamic, 1) num_threads(nt)
+  for (long long g = 0; g < n; ++g) {
+    const auto gi = static_cast<std::size_t>(g);
+    try {
+      const double v = c.param.value(begin + g);
+      const auto flow = flows::make_flow(c.system, with_param(c, v));
+      std::string& s = rows[gi];
+      for (std::size_t j = 0; j < ics.size(); ++j) {
+        const Eigen::VectorXd ic = Eigen::Map<const Eigen::VectorXd>(ics[j].data(), static_cast<Eigen::Index>(ics[j].size()));
+        const auto run = flows::run_section(flow, ic, c.section);
+        outcome[gi].push_back(run.status == Status::ok ? 0 : (run.status == Status::not_converged ? 1 : 2));
+        messages[gi].push_back(run.message);
+        long long k = c.section.transient;
+        for (const auto& x : run.points) {
+          append_double(s, v);
+          s += ' ' + std::to_string(j) + ' ' + std::to_string(++k) + ' ';
+          append_double(s, x.time);
+          s += x.direction > 0 ? " 1" : " -1";
+          for (Eigen::Index i = 0; i < x.state.size(); ++i) {
+            s += ' ';
+            append_double(s, x.state(i));
+          }
+          s += '\n';
+        }
+      }
+    } catch (const std::exception& ex) {
+#pragma omp critical(tapdyn_flow_sweep_error)
+      if (error.empty()) error = ex.what();
+    }
+  }
+  if (!error.empty()) throw InvalidArgument(error);
+  FlowSweepSummary sum;
+  for (std::size_t g = 0; g < outcome.size(); ++g)
+    for (std::size_t j = 0; j < outcome[g].size(); ++j) {
+      ++sum.orbits;
+      const int o = outcome[g][j];
+      if (o == 0) ++sum.ok;
+      else if (o == 1) ++sum.short_of_crossings;
+      else ++sum.failed;
+      if (o != 0 && sum.first_failure.empty())
+        sum.first_failure = c.param.name + " = " + format_double(c.param.value(begin + static_cast<long long>(g))) +
+                            ", ic " + std::to_string(j) + ": " + messages[g][j];
+    }
+  p.add("system", e.name);
+  for (const auto& a : c.sets) p.add(a.name, a.value);
+  p.add("param", c.param.name + "=" + c.param.to_string());
+  for (std::size_t j = 0; j < ics.size(); ++j) {
+    std::string s;
+    for (double v : ics[j]) s += (s.empty() ? "" : ",") + format_double(v);
+    p.add("ic " + std::to_string(j), s);
+  }
+  const auto& r = c.section;
+  if (r.plane) {
+    std::string s;
+    for (Eigen::Index i = 0; i < r.plane->normal.size(); ++i)
+      if (r.plane->normal(i) != 0.0)
+        s += (s.empty() ? "" : " + ") + format_double(r.plane->normal(i)) + "*" + e.variables[static_cast<std::size_t>(i)];
+    p.add("plane", s + " = " + format_double(r.plane->offset));
+    p.add("direction", std::string(flows::to_string(r.options.direction)));
+  } else {
+    p.add("strobe_phase", *r.strobe_phase);
+  }
+  p.add("crossings", r.crossings);
+  p.add("transient_crossings", r.transient);
+  p.add("time_limit", r.time_limit);
+  p.add("stepper", std::string(flows::to_string(r.options.integrator.method)));
+  p.add("rtol", r.options.integrator.rtol);
+  p.add("atol", r.options.integrator.atol);
+  p.add("initial_dt", r.options.integrator.initial_dt);
+  p.add("max_dt", r.options.integrator.max_dt);
+  p.add("interior_samples", static_cast<long long>(r.options.interior_samples));
+  if (!c.shard.whole()) p.add("shard", std::to_string(c.shard.index) + "/" + std::to_string(c.shard.count));
+  p.add("orbits", std::to_string(sum.orbits) + ": " + std::to_string(sum.ok) + " ok, " +
+                      std::to_string(sum.short_of_crossings) + " short of crossings (time limit), " +
+                      std::to_string(sum.failed) + " failed");
+  if (!sum.first_failure.empty()) p.add("first_failure", sum.first_failure);
+  p.note("rows: every crossing recorded (after the transient) of every orbit, including orbits short of crossings;");
+  p.note("crossing counts crossings from the start of the orbit, transient included; each orbit starts at t = 0");
+  out.write(table_header(p, flow_sweep_columns(c)));
+  for (const auto& s : rows) out.write(s);
+  return sum;
+}
+
+}  // namespace tapdyn::pipeline

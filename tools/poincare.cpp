@@ -1,0 +1,151 @@
+// SPDX-License-Identifier: MIT
+// tapdyn poincare: Poincaré section (or stroboscopic section) of a flow as a data file.
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+#include "flow_flags.hpp"
+#include "subcommands.hpp"
+#include "tapdyn/core/error.hpp"
+#include "tapdyn/core/gnuplot.hpp"
+#include "tapdyn/core/number.hpp"
+#include "tapdyn/core/table.hpp"
+
+namespace tapdyn::tools {
+
+namespace {
+struct PoincareFlags {
+  cli::SystemFlags sys;
+  IntegratorFlags integ;
+  SectionFlags section;
+  std::string axes;
+};
+
+/// Two variables drawn by --plot: given by --axes X,Y, else the first two variables left
+/// after dropping the one with the largest |n_i| (the direction across the plane).
+std::pair<int, int> plot_axes(const std::string& axes, const flows::FlowInfo& e, const flows::SectionRequest& r) {
+  const auto index = [&](const std::string& name) {
+    for (std::size_t i = 0; i < e.variables.size(); ++i)
+      if (e.variables[i] == name) return static_cast<int>(i);
+    std::string known;
+    for (const auto& v : e.variables) known += (known.empty() ? "" : ", ") + v;
+    throw InvalidArgument("--axes: '" + name + "' is not a variable of " + e.name + "; known: " + known);
+  };
+  if (!axes.empty()) {
+    const auto comma = axes.find(',');
+    if (comma == std::string::npos || axes.find(',', comma + 1) != std::string::npos)
+      throw InvalidArgument("--axes '" + axes + "': expected two variable names X,Y");
+    const int a = index(axes.substr(0, comma)), b = index(axes.substr(comma + 1));
+    if (a == b) throw InvalidArgument("--axes '" + axes + "': the two variables must differ");
+    return {a, b};
+  }
+  int drop = -1;
+  if (r.plane) r.plane->normal.cwiseAbs().maxCoeff(&drop);
+  std::vector<int> keep;
+  for (int i = 0; i < static_cast<int>(e.variables.size()); ++i)
+    if (i != drop) keep.push_back(i);
+  return {keep.at(0), keep.at(1)};
+}
+}  // namespace
+
+cli::Subcommand add_poincare(CLI::App& app) {
+  auto f = std::make_shared<PoincareFlags>();
+  auto* sub = app.add_subcommand("poincare", "Poincare section of a flow: crossings of a hyperplane, or stroboscopic samples");
+  sub->footer(
+      "Example: tapdyn poincare --system lorenz --plane z=27 --direction + --crossings 2000 -o lorenz.dat --plot lorenz.png\n"
+      "         tapdyn poincare --system duffing --strobe 0 --crossings 5000 --transient 100 -o duffing.dat\n"
+      "Columns: t (crossing time, time units), direction (+1: n.x increasing, -1: decreasing; +1 for --strobe),\n"
+      "then every state variable by name. Several --ic: one block per orbit, separated by two blank lines.\n"
+      "Crossings are located by Brent's method on the integrator's continuous extension (docs/poincare.md).\n"
+      "Exit 1 (file still written, status in its header) if an orbit stops reaching the section within --time\n"
+      "or the integration fails; exit 2 for bad input.");
+  cli::add_system_flags(*sub, f->sys);
+  f->section.add(*sub, 1000);
+  f->section.add_transient(*sub);
+  f->integ.add(*sub);
+  sub->add_option("--axes", f->axes, "the two variables drawn by --plot (default: two in-plane ones)")->type_name("X,Y");
+  cli::add_output_flags(*sub, f->sys, "section file");
+  return {sub, [f]() {
+            const auto sets = f->sys.assignments();
+            const auto flow = flows::make_flow(f->sys.system, sets);
+            const auto& e = flows::info(flow);
+            const auto req = f->section.request(flow, f->integ.get());
+            std::vector<std::vector<double>> ics = f->sys.initial_conditions();
+            if (ics.empty()) ics.push_back(e.default_ic);
+            for (const auto& ic : ics)
+              if (static_cast<int>(ic.size()) != flows::dimension(flow))
+                throw InvalidArgument("--ic has " + std::to_string(ic.size()) + " values; " + e.name + " needs " +
+                                      std::to_string(flows::dimension(flow)) + " (" + [&] {
+                                        std::string s;
+                                        for (const auto& v : e.variables) s += (s.empty() ? "" : ",") + v;
+                                        return s;
+                                      }() + ")");
+            const auto [ax, ay] = plot_axes(f->axes, e, req);
+            cli::check_outputs(f->sys);
+            AtomicFile out(f->sys.output);
+
+            std::vector<flows::SectionRun> runs;
+            for (const auto& ic : ics) runs.push_back(flows::run_section(flow, Eigen::Map<const Eigen::VectorXd>(ic.data(), static_cast<Eigen::Index>(ic.size())), req));
+
+            Provenance prov{"poincare", cli::command_line(), {}, {}};
+            prov.add("system", e.name);
+            for (const auto& a : flows::parameters(flow)) prov.add(a.name, a.value);
+            describe_section(req, e, prov);
+            bool all_ok = true;
+            for (std::size_t k = 0; k < runs.size(); ++k) {
+              std::string ic;
+              for (double v : ics[k]) ic += (ic.empty() ? "" : ",") + format_double(v);
+              prov.add("orbit " + std::to_string(k), "ic = " + ic + ", status = " + std::string(to_string(runs[k].status)) +
+                                                         ", crossings = " + std::to_string(runs[k].points.size()) +
+                                                         (runs[k].message.empty() ? "" : ", " + runs[k].message));
+              all_ok = all_ok && runs[k].status == Status::ok;
+            }
+            std::vector<std::string> cols{"t", "direction"};
+            for (const auto& v : e.variables) cols.push_back(v);
+            std::string text = table_header(prov, cols);
+            for (std::size_t k = 0; k < runs.size(); ++k) {
+              if (k > 0) text += "\n\n";
+              for (const auto& c : runs[k].points) {
+                append_double(text, c.time);
+                text += c.direction > 0 ? " 1" : " -1";
+                for (Eigen::Index i = 0; i < c.state.size(); ++i) {
+                  text += ' ';
+                  append_double(text, c.state(i));
+                }
+                text += '\n';
+              }
+            }
+            out.write(text);
+            out.commit();
+            for (std::size_t k = 0; k < runs.size(); ++k) {
+              const auto& r = runs[k];
+              const std::string who = runs.size() > 1 ? "orbit " + std::to_string(k) + ": " : "";
+              if (r.status == Status::ok)
+                cli::inform("poincare", who + std::to_string(r.points.size()) + " crossings");
+              else
+                cli::inform("poincare", who + std::string(to_string(r.status)) + ": " + r.message);
+            }
+            if (f->sys.output != "-") cli::inform("poincare", "wrote " + f->sys.output);
+            std::size_t total = 0;
+            for (const auto& r : runs) total += r.points.size();
+            if (!f->sys.plot.empty() && total == 0) cli::inform("poincare", "no crossings: no picture drawn");
+            if (!f->sys.plot.empty() && total > 0) {
+              std::string s = "set datafile commentschars '#'\n";
+              std::string title = e.name + (req.plane ? " section " + f->section.plane : " stroboscopic section");
+              s += "set title " + gnuplot_quote(title) + "\n";
+              s += "set xlabel " + gnuplot_quote(e.variables[static_cast<std::size_t>(ax)]) + "\n";
+              s += "set ylabel " + gnuplot_quote(e.variables[static_cast<std::size_t>(ay)]) + "\n";
+              s += "set key off\n";
+              const std::string u = " using " + std::to_string(ax + 3) + ":" + std::to_string(ay + 3);
+              // Twelve distinguishable colours, cycled over the orbits.
+              s += "colours = '#1f3f9f #d95f02 #1b9e77 #e7298a #66a61e #7570b3 #a6761d #e6ab02 #000000 #17becf #b22222 #808080'\n";
+              s += "plot for [k=0:" + std::to_string(runs.size() - 1) + "] " + gnuplot_quote(f->sys.output) + " index k" + u +
+                   " with points pt 7 ps 0.35 lc rgb word(colours, k % 12 + 1)\n";
+              render_png(f->sys.plot, s, 900, 800);
+              cli::inform("poincare", "wrote " + f->sys.plot);
+            }
+            return all_ok ? cli::exit_ok : cli::exit_failure;
+          }};
+}
+
+}  // namespace tapdyn::tools
