@@ -44,7 +44,8 @@ std::pair<int, int> plot_axes(const std::string& axes, const flows::FlowInfo& e,
   std::vector<int> keep;
   for (int i = 0; i < static_cast<int>(e.variables.size()); ++i)
     if (i != drop) keep.push_back(i);
-  return {keep.at(0), keep.at(1)};
+  if (keep.size() < 2) return {0, 1};  // a 2-variable flow: its section is a line; draw both
+  return {keep[0], keep[1]};
 }
 }  // namespace
 

@@ -142,6 +142,25 @@ TEST_CASE("poincare: a section not reached in time keeps the points found, exit 
   for (const auto& row : rows) CHECK(row[0] <= 15.0);
 }
 
+TEST_CASE("poincare: a blow-up is a reported status, not NaN rows", "[unit]") {
+  TempDir d("poincare_blowup");
+  // Softening Duffing (beta = -1) from x = 2: x'' ~ x^3 blows up in finite time (t ~ 0.9).
+  for (const char* section : {"--strobe 0", "--plane v=0"}) {
+    CAPTURE(section);
+    const std::string out = d.file("blow.dat");
+    const auto r = run_tapdyn(std::string("poincare --system duffing --set beta=-1 --ic 2,0 --crossings 5 ") + section +
+                              " -o '" + out + "'");
+    CAPTURE(r.err);
+    CHECK(r.status == 1);
+    REQUIRE(fs::exists(out));
+    const std::string status = header_value(out, "orbit 0");
+    CHECK((status.find("status = escaped") != std::string::npos || status.find("status = non_finite") != std::string::npos));
+    for (const auto& row : tapdyn::read_table_rows(out))
+      for (double v : row) CHECK(std::isfinite(v));
+    fs::remove(out);
+  }
+}
+
 TEST_CASE("poincare: stroboscopic section of the forced Duffing oscillator", "[unit]") {
   TempDir d("poincare_strobe");
   const std::string out = d.file("duffing.dat");

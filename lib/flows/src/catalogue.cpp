@@ -300,6 +300,10 @@ void validate(const SectionRequest& r, const AnyFlow& f) {
 
 namespace {
 
+/// Beyond this max |x_i| an orbit counts as escaped (state units): far outside every
+/// catalogue flow's attractor, and far below overflow.
+constexpr double escape_radius = 1e8;
+
 template <class F>
 SectionRun section_of(const F& f, const Eigen::VectorXd& ic, const SectionRequest& r) {
   using State = state_t<F>;
@@ -341,19 +345,35 @@ SectionRun section_of(const F& f, const Eigen::VectorXd& ic, const SectionReques
         const double t_phi = phase / (2.0 * std::numbers::pi) * period;
         // First sample time strictly after t0: t_phi + k T.
         long long k = static_cast<long long>(std::floor((r.t0 - t_phi) / period)) + 1;
+        detail::Stepper<F> st(f, x, t, r.options.integrator);
         while (run.found < wanted) {
           const double tk = t_phi + static_cast<double>(k) * period;
           if (tk > t_end) {
             run.status = Status::not_converged;
             break;
           }
-          detail::integrate_to(f, x, t, tk, r.options.integrator);
-          t = tk;
-          if (!x.allFinite()) {
-            run.status = Status::non_finite;
-            run.message = "state became non-finite before t = " + format_double(tk);
+          bool bad = false;
+          while (st.time() < tk) {
+            if (!st.step()) {
+              bad = true;
+              break;
+            }
+            if (st.state().cwiseAbs().maxCoeff() > escape_radius) {
+              run.status = Status::escaped;
+              run.message = "orbit escaped (max |x_i| > " + format_double(escape_radius) + ") at t = " + format_double(st.time());
+              bad = true;
+              break;
+            }
+          }
+          if (bad) {
+            if (run.status != Status::escaped) {
+              run.status = Status::non_finite;
+              run.message = "integration failed (step underflow or non-finite state) at t = " + format_double(st.time());
+            }
             break;
           }
+          x = st.state_at(tk);
+          t = tk;
           Crossing c;
           c.status = Status::ok;
           c.state = x;
