@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "subcommands.hpp"
+#include "tapdyn/core/error.hpp"
 #include "tapdyn/core/number.hpp"
 #include "tapdyn/flows/catalogue.hpp"
 #include "tapdyn/maps/catalogue.hpp"
@@ -49,6 +50,14 @@ cli::Subcommand add_systems(CLI::App& app) {
                 std::cout << "  div f = " << e.divergence << " (constant): the full Lyapunov spectrum sums to it\n";
               return cli::exit_ok;
             }
+            bool is_map = false;
+            std::string known;
+            for (const auto& m : maps::map_catalogue()) {
+              is_map = is_map || m.name == *name;
+              known += (known.empty() ? "" : ", ") + m.name;
+            }
+            for (const auto& fl : flows::flow_catalogue()) known += ", " + fl.name;
+            if (!is_map) throw InvalidArgument("unknown system '" + *name + "'; known: " + known);
             const auto& e = maps::find_map(*name);
             std::cout << e.name << ": " << e.description << "\n  source: " << e.source << "\n  variables:";
             for (const auto& v : e.variables) std::cout << " " << v;

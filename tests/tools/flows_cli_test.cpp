@@ -48,6 +48,10 @@ TEST_CASE("systems lists flows beside maps and describes one", "[unit]") {
   REQUIRE(one.status == 0);
   CHECK(one.out.find("variables: x y z") != std::string::npos);
   CHECK(one.out.find("rho = 28") != std::string::npos);
+  const auto none = run_tapdyn("systems nosuch");
+  CHECK(none.status == 2);
+  CHECK(none.err_lines() == 1);
+  CHECK(none.err.find("henon-heiles") != std::string::npos);  // the list names flows too
   for (const char* sub : {"poincare", "dimension"}) {
     const auto h = run_tapdyn(std::string(sub) + " --help");
     CHECK(h.status == 0);
