@@ -330,7 +330,9 @@ SectionRun section_of(const F& f, const Eigen::VectorXd& ic, const SectionReques
         Crossing c = pm.next(x, t);
         if (c.status != Status::ok) {
           run.status = c.timed_out ? Status::not_converged : Status::non_finite;
-          if (!c.timed_out) run.message = "integration failed (step underflow or non-finite state) after t = " + format_double(t);
+          if (!c.timed_out)
+            run.message = "integration failed (step underflow or non-finite state) " +
+                          (run.found == 0 ? "before the first crossing" : "after the crossing at t = " + format_double(t));
           break;
         }
         x = c.state;
