@@ -60,6 +60,7 @@ tapdyn_add_tests(pipeline
   LIBS tapdyn::pipeline)
 tapdyn_add_tests(tools
   SOURCES tools/cli_test.cpp tools/golden_test.cpp tools/hamiltonian_cli_test.cpp tools/bsr_cli_test.cpp
+          tools/flows_cli_test.cpp
   LIBS tapdyn::core)
 target_compile_definitions(tapdyn_tools_tests PRIVATE
   TAPDYN_EXE="$<TARGET_FILE:tapdyn>"
@@ -81,5 +82,5 @@ tapdyn_add_tests(bsr
   LIBS tapdyn::bsr tapdyn::dem tapdyn::core)
 tapdyn_add_tests(flows
   SOURCES flows/systems_test.cpp flows/poincare_test.cpp flows/lyapunov_test.cpp
-          flows/dimension_test.cpp
+          flows/dimension_test.cpp flows/catalogue_test.cpp
   LIBS tapdyn::flows tapdyn::analysis tapdyn::maps)
