@@ -56,6 +56,32 @@ TEST_CASE("Lorenz section z = rho - 1: every point lies on the plane", "[physics
   }
 }
 
+TEST_CASE("section residual does not grow with the absolute time", "[physics]") {
+  // The Lorenz flow is autonomous, so an orbit started at t0 = 1e6 is the orbit started at 0.
+  // With the search in absolute time the residual would be |ż|·ulp(1e6) ≈ 100 × 1.2e-10
+  // ≈ 1e-8 (measured 2.4e-10 already at t ≈ 8000); in local time it stays at the t0 = 0 level.
+  const Lorenz f{};
+  const PoincareMap<Lorenz> p(f, Lorenz::State(0, 0, 1), f.rho - 1.0);
+  Lorenz::State x(1.0, 1.0, 1.0);
+  double t = 1e6, worst = 0.0;
+  for (int i = 0; i < 100; ++i) {
+    const Crossing c = p.next(x, t);
+    REQUIRE(c.status == Status::ok);
+    REQUIRE(c.time > t);
+    worst = std::max(worst, std::abs(c.state(2) - (f.rho - 1.0)));
+    x = c.state;
+    t = c.time;
+  }
+  CAPTURE(worst);
+  CHECK(worst <= 1e-10);  // the issue's bound, now independent of t
+  // And the same orbit from t0 = 0 gives the same points (the shift only relabels time):
+  // equal to the integrator's rounding, since f does not depend on t.
+  Lorenz::State y(1.0, 1.0, 1.0);
+  const Crossing a = p.next(y, 0.0), b = p.next(y, 1e6);
+  CHECK((a.state - b.state).cwiseAbs().maxCoeff() <= 1e-12);
+  CHECK_THAT(b.time - 1e6, WithinAbs(a.time, 1e-9));  // ulp(1e6) = 1.2e-10
+}
+
 TEST_CASE("linear flow: crossing times and states match the closed form", "[physics]") {
   const DampedRotation f{};
   for (Method m : {Method::dopri5, Method::rkf78}) {

@@ -105,6 +105,24 @@ auto dynamic_system(const F& f) {
   };
 }
 
+/// The field f with its time origin moved to t0: g(x, τ) = f(x, t0 + τ). A section search
+/// integrates in the local time τ so that step ends, interpolation parameters and root
+/// brackets have the resolution of τ (one return time), not of the absolute time t0 + τ:
+/// otherwise the rounding of t, |ẋ|·ulp(t), grows into the section residual on long orbits
+/// (2.4e-10 for Lorenz at t ≈ 8000, measured).
+template <vector_field F>
+struct Shifted {
+  using State = state_t<F>;
+  F f;
+  double t0 = 0.0;
+  void operator()(const State& x, State& d, double tau) const { f(x, d, t0 + tau); }
+  void jacobian(const State& x, jacobian_t<F>& j, double tau) const
+    requires has_flow_jacobian<F>
+  {
+    f.jacobian(x, j, t0 + tau);
+  }
+};
+
 /// Step-by-step integration with a continuous extension on the last step:
 /// `step()` advances one accepted step; `state_at(t)` for t in [t_old, t_new] is dopri5's
 /// dense-output interpolant (order 4) or, for rkf78, one explicit RKF78 step of length

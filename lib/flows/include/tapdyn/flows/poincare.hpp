@@ -77,7 +77,9 @@ class PoincareMap {
   /// The next crossing after (x, t0).
   Crossing next(const State& x, double t0 = 0.0) const {
     Crossing c;
-    detail::Stepper<F> s(flow_, x, t0, options_.integrator);
+    // Local time τ = t − t0 (see detail::Shifted): the crossing is located to the
+    // resolution of τ, and only its reported time t0 + τ is rounded to ulp(t).
+    detail::Stepper<detail::Shifted<F>> s(detail::Shifted<F>{flow_, t0}, x, 0.0, options_.integrator);
     const auto g = [this](const State& y) { return normal_.dot(y) - offset_; };
     const double scale = std::max(1.0, std::abs(offset_)) * normal_.norm();
     double g_prev = g(x);
@@ -85,7 +87,7 @@ class PoincareMap {
     bool have_prev = std::abs(g_prev) > 1e-9 * scale;
     const int n = options_.interior_samples + 1;
     bool failed = false;
-    while (s.time() < t0 + options_.max_time) {
+    while (s.time() < options_.max_time) {
       if (!s.step()) {
         failed = true;
         break;
@@ -110,14 +112,14 @@ class PoincareMap {
           // image is ≈ |dg/dt|·time_tolerance·step, far below the integrator's own error.
           const double tol = options_.time_tolerance * (ti - t_prev);
           const double tr = detail::brent_root(gt, t_prev, ti, g_prev, gi, tol);
-          if (tr > t0 + options_.max_time) {
+          if (tr > options_.max_time) {
             c.timed_out = true;
             c.status = Status::non_finite;
             c.state = State::Constant(std::numeric_limits<double>::quiet_NaN());
             return c;
           }
           c.state = s.state_at(tr);
-          c.time = tr;
+          c.time = t0 + tr;
           c.direction = dir;
           c.status = c.state.allFinite() ? Status::ok : Status::non_finite;
           return c;
