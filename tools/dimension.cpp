@@ -1,20 +1,15 @@
 // SPDX-License-Identifier: MIT
 // tapdyn dimension: correlation dimension (Grassberger–Procaccia) of a point set.
-#include <cmath>
-#include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include "flow_flags.hpp"
 #include "subcommands.hpp"
 #include "tapdyn/analysis/correlation_dimension.hpp"
 #include "tapdyn/core/error.hpp"
-#include "tapdyn/core/gnuplot.hpp"
-#include "tapdyn/core/number.hpp"
 #include "tapdyn/core/table.hpp"
 #include "tapdyn/maps/catalogue.hpp"
+#include "tapdyn/pipeline/dimension.hpp"
 #include "tapdyn/pipeline/runs.hpp"
 
 namespace tapdyn::tools {
@@ -30,77 +25,6 @@ struct DimensionFlags {
   long long transient = 1000;
 };
 
-/// Points from a whitespace table: `#` lines are the header, the last one names the
-/// columns; --columns picks them by name (or by 1-based number when there is no header).
-std::vector<Eigen::VectorXd> read_points(const std::string& path, const std::string& columns,
-                                         std::vector<std::string>& used) {
-  std::ifstream in(path);
-  if (!in) throw IoError("cannot read '" + path + "'");
-  std::vector<std::string> names;
-  std::vector<std::vector<double>> rows;
-  std::string line;
-  long long lineno = 0;
-  while (std::getline(in, line)) {
-    ++lineno;
-    if (line.rfind("#", 0) == 0) {
-      if (rows.empty()) {
-        names.clear();
-        std::istringstream s(line.substr(1));
-        for (std::string n; s >> n;) names.push_back(n);
-      }
-      continue;
-    }
-    std::istringstream s(line);
-    std::vector<double> row;
-    for (std::string w; s >> w;) row.push_back(parse_double(w, "--input '" + path + "' line " + std::to_string(lineno)));
-    if (row.empty()) continue;
-    if (!rows.empty() && row.size() != rows.front().size())
-      throw InvalidArgument("--input '" + path + "' line " + std::to_string(lineno) + " has " + std::to_string(row.size()) +
-                            " columns; earlier rows have " + std::to_string(rows.front().size()));
-    rows.push_back(std::move(row));
-  }
-  if (rows.empty()) throw InvalidArgument("--input '" + path + "' has no data rows");
-  const std::size_t width = rows.front().size();
-  if (names.size() != width) names.clear();  // last '#' line is not a list of column names
-  std::vector<std::size_t> pick;
-  if (columns.empty()) {
-    // Default: every column except the index and time columns tapdyn writes.
-    for (std::size_t c = 0; c < width; ++c) {
-      const std::string n = names.empty() ? "" : names[c];
-      if (n == "t" || n == "direction" || n == "ic" || n == "n" || n == "crossing") continue;
-      pick.push_back(c);
-    }
-  } else {
-    std::stringstream s(columns);
-    for (std::string w; std::getline(s, w, ',');) {
-      std::size_t c = width;
-      for (std::size_t k = 0; k < names.size(); ++k)
-        if (names[k] == w) c = k;
-      if (c == width && names.empty() && !w.empty() && w.find_first_not_of("0123456789") == std::string::npos) {
-        c = std::stoul(w) - 1;
-        if (std::stoul(w) == 0 || c >= width) c = width;
-      }
-      if (c == width) {
-        std::string known;
-        for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-        throw InvalidArgument("--columns: no column '" + w + "' in '" + path + "'; " +
-                              (names.empty() ? "the file has no names, use numbers 1.." + std::to_string(width)
-                                             : "known: " + known));
-      }
-      pick.push_back(c);
-    }
-  }
-  if (pick.empty()) throw InvalidArgument("--input '" + path + "': no columns selected; use --columns");
-  for (auto c : pick) used.push_back(names.empty() ? std::to_string(c + 1) : names[c]);
-  std::vector<Eigen::VectorXd> pts;
-  pts.reserve(rows.size());
-  for (const auto& row : rows) {
-    Eigen::VectorXd p(static_cast<Eigen::Index>(pick.size()));
-    for (std::size_t k = 0; k < pick.size(); ++k) p(static_cast<Eigen::Index>(k)) = row[pick[k]];
-    pts.push_back(p);
-  }
-  return pts;
-}
 }  // namespace
 
 cli::Subcommand add_dimension(CLI::App& app) {
@@ -144,7 +68,7 @@ cli::Subcommand add_dimension(CLI::App& app) {
             };
             if (!f->input.empty()) {
               if (!f->sys.sets.empty() || !f->sys.ics.empty()) throw InvalidArgument("--set and --ic need --system, not --input");
-              pts = read_points(f->input, f->columns, used);
+              pts = pipeline::read_points(f->input, f->columns, used);
               open_outputs();
               prov.add("input", f->input);
             } else if (flows::is_flow(f->sys.system)) {
@@ -167,7 +91,7 @@ cli::Subcommand add_dimension(CLI::App& app) {
               used = e.variables;
               prov.add("system", e.name);
               for (const auto& a : flows::parameters(flow)) prov.add(a.name, a.value);
-              describe_section(req, e, prov);
+              flows::describe(req, e, prov);
             } else {
               if (!f->section.plane.empty() || f->section.strobe_opt->count() > 0)
                 throw InvalidArgument("--plane and --strobe apply to flows; " + f->sys.system + " is a map");
@@ -192,55 +116,17 @@ cli::Subcommand add_dimension(CLI::App& app) {
               cli::inform("dimension", std::string(to_string(source_status)) + ": " + source_message);
               if (pts.size() < 2) return cli::exit_failure;  // nothing committed: the temporary is removed
             }
-            std::string cols;
-            for (const auto& c : used) cols += (cols.empty() ? "" : ",") + c;
-            prov.add("columns", cols);
-            prov.add("n_points", static_cast<long long>(pts.size()));
-            visit_fields(f->opt, [&](std::string_view name, auto& v, const char*) {
-              if constexpr (std::is_same_v<std::decay_t<decltype(v)>, double>) prov.add(std::string(name), v);
-              else prov.add(std::string(name), static_cast<long long>(v));
-            });
             const auto r = analysis::correlation_dimension(pts, f->opt);
-            prov.add("status", std::string(to_string(r.status)));
-            if (r.status == Status::ok) {
-              prov.add("D2", r.dimension);
-              prov.add("D2_standard_error", r.standard_error);
-              prov.add("fit_r_min", r.fit_r_min);
-              prov.add("fit_r_max", r.fit_r_max);
-              prov.add("slope_spread", r.slope_spread);
-            }
-            std::string text = table_header(prov, {"r", "C", "pairs", "fitted"});
-            for (std::size_t k = 0; k < r.radius.size(); ++k) {
-              append_double(text, r.radius[k]);
-              text += ' ';
-              append_double(text, r.correlation[k]);
-              const bool fitted = r.status == Status::ok && static_cast<int>(k) >= r.fit_begin &&
-                                  static_cast<int>(k) < r.fit_begin + f->opt.fit_points;
-              text += ' ' + std::to_string(r.pairs[k]) + (fitted ? " 1\n" : " 0\n");
-            }
-            out->write(text);
+            pipeline::write_dimension_table(r, f->opt, pts.size(), used, prov, *out);
             out->commit();
             if (r.status != Status::ok) {
               cli::inform("dimension", std::string(to_string(r.status)) + ": " + r.message);
               return cli::exit_failure;
             }
-            std::cout << "D2 = " << format_double(std::round(r.dimension * 1e4) / 1e4) << " +- "
-                      << format_double(std::round(r.standard_error * 1e4) / 1e4) << " (" << pts.size() << " points in "
-                      << cols << "; fit over r = " << format_double(r.fit_r_min) << " .. " << format_double(r.fit_r_max)
-                      << ", " << f->opt.fit_points << " radii, local-slope spread " << format_double(r.slope_spread) << ")\n";
+            std::cout << pipeline::dimension_report(r, f->opt, pts.size(), used);
             if (f->sys.output != "-") cli::inform("dimension", "wrote " + f->sys.output);
             if (!f->sys.plot.empty()) {
-              const double a = std::log(r.correlation[static_cast<std::size_t>(r.fit_begin)]) -
-                               r.dimension * std::log(r.fit_r_min);
-              std::string s = "set datafile commentschars '#'\nset logscale xy\nset format y '10^{%L}'\n";
-              s += "set title " + gnuplot_quote(( f->input.empty() ? f->sys.system : f->input) + ": correlation sum, D_2 = " +
-                                                format_double(std::round(r.dimension * 1e3) / 1e3) + " +- " +
-                                                format_double(std::round(r.standard_error * 1e3) / 1e3)) + "\n";
-              s += "set xlabel 'r'\nset ylabel 'C(r)'\nset key top left\n";
-              s += "plot " + gnuplot_quote(f->sys.output) + " using 1:($2 > 0 ? $2 : 1/0) with linespoints pt 7 ps 0.6 lc rgb '#102040' title 'C(r)', " +
-                   gnuplot_quote(f->sys.output) + " using 1:($4 > 0 ? $2 : 1/0) with points pt 6 ps 1.6 lc rgb '#b02020' title 'fitted window', " +
-                   "exp(" + format_double(a) + ") * x**" + format_double(r.dimension) + " with lines lc rgb '#b02020' dt 2 title 'fit'\n";
-              render_png(f->sys.plot, s, 900, 700);
+              pipeline::plot_correlation_sum(f->sys.output, f->sys.plot, f->input.empty() ? f->sys.system : f->input, r);
               cli::inform("dimension", "wrote " + f->sys.plot);
             }
             return source_status == Status::ok ? cli::exit_ok : cli::exit_failure;

@@ -39,6 +39,7 @@ struct SectionFlags {
   long long transient = 0;
   double time = 1e4;
   int interior_samples = 4;
+  bool henon = false;
   CLI::Option* strobe_opt = nullptr;
   void add(CLI::App& app, long long default_crossings, bool with_crossings = true) {
     crossings = default_crossings;
@@ -52,6 +53,9 @@ struct SectionFlags {
     cli::bind_option(app, "time", time, "integration-time limit per orbit (time units)");
     cli::bind_option(app, "interior_samples", interior_samples,
                      "sign checks of n.x - c inside each step (two crossings in one step are still found)");
+    app.add_flag("--henon", henon,
+                 "locate crossings by Henon's trick (integrate the last piece with n.x as the independent variable) "
+                 "instead of Brent's method on the interpolant");
   }
   void add_transient(CLI::App& app) { cli::bind_option(app, "transient", transient, "crossings dropped first"); }
   flows::SectionRequest request(const flows::AnyFlow& f, const flows::IntegratorOptions& io) const {
@@ -65,6 +69,7 @@ struct SectionFlags {
     r.options.integrator = io;
     r.options.direction = flows::parse_direction(direction);
     r.options.interior_samples = interior_samples;
+    r.options.henon = henon;
     r.crossings = crossings;
     r.transient = transient;
     r.time_limit = time;
@@ -72,29 +77,5 @@ struct SectionFlags {
     return r;
   }
 };
-
-/// "n = (a, b, c), c = d" or "strobe phase = p" for headers.
-inline void describe_section(const flows::SectionRequest& r, const flows::FlowInfo& e, Provenance& p) {
-  if (r.plane) {
-    std::string s;
-    for (Eigen::Index i = 0; i < r.plane->normal.size(); ++i) {
-      if (r.plane->normal(i) == 0.0) continue;
-      s += (s.empty() ? "" : " + ") + format_double(r.plane->normal(i)) + "*" + e.variables[static_cast<std::size_t>(i)];
-    }
-    p.add("plane", s + " = " + format_double(r.plane->offset));
-    p.add("direction", std::string(flows::to_string(r.options.direction)));
-  } else {
-    p.add("strobe_phase", *r.strobe_phase);
-  }
-  p.add("crossings", r.crossings);
-  p.add("transient_crossings", r.transient);
-  p.add("time_limit", r.time_limit);
-  p.add("stepper", std::string(flows::to_string(r.options.integrator.method)));
-  p.add("rtol", r.options.integrator.rtol);
-  p.add("atol", r.options.integrator.atol);
-  p.add("initial_dt", r.options.integrator.initial_dt);
-  p.add("max_dt", r.options.integrator.max_dt);
-  p.add("interior_samples", static_cast<long long>(r.options.interior_samples));
-}
 
 }  // namespace tapdyn::tools

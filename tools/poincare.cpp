@@ -10,6 +10,7 @@
 #include "tapdyn/core/gnuplot.hpp"
 #include "tapdyn/core/number.hpp"
 #include "tapdyn/core/table.hpp"
+#include "tapdyn/pipeline/plots.hpp"
 
 namespace tapdyn::tools {
 
@@ -91,32 +92,10 @@ cli::Subcommand add_poincare(CLI::App& app) {
             Provenance prov{"poincare", cli::command_line(), {}, {}};
             prov.add("system", e.name);
             for (const auto& a : flows::parameters(flow)) prov.add(a.name, a.value);
-            describe_section(req, e, prov);
+            flows::describe(req, e, prov);
             bool all_ok = true;
-            for (std::size_t k = 0; k < runs.size(); ++k) {
-              std::string ic;
-              for (double v : ics[k]) ic += (ic.empty() ? "" : ",") + format_double(v);
-              prov.add("orbit " + std::to_string(k), "ic = " + ic + ", status = " + std::string(to_string(runs[k].status)) +
-                                                         ", crossings = " + std::to_string(runs[k].points.size()) +
-                                                         (runs[k].message.empty() ? "" : ", " + runs[k].message));
-              all_ok = all_ok && runs[k].status == Status::ok;
-            }
-            std::vector<std::string> cols{"t", "direction"};
-            for (const auto& v : e.variables) cols.push_back(v);
-            std::string text = table_header(prov, cols);
-            for (std::size_t k = 0; k < runs.size(); ++k) {
-              if (k > 0) text += "\n\n";
-              for (const auto& c : runs[k].points) {
-                append_double(text, c.time);
-                text += c.direction > 0 ? " 1" : " -1";
-                for (Eigen::Index i = 0; i < c.state.size(); ++i) {
-                  text += ' ';
-                  append_double(text, c.state(i));
-                }
-                text += '\n';
-              }
-            }
-            out.write(text);
+            for (const auto& r : runs) all_ok = all_ok && r.status == Status::ok;
+            flows::write_section_table(runs, ics, e, prov, out);
             out.commit();
             for (std::size_t k = 0; k < runs.size(); ++k) {
               const auto& r = runs[k];
@@ -131,18 +110,9 @@ cli::Subcommand add_poincare(CLI::App& app) {
             for (const auto& r : runs) total += r.points.size();
             if (!f->sys.plot.empty() && total == 0) cli::inform("poincare", "no crossings: no picture drawn");
             if (!f->sys.plot.empty() && total > 0) {
-              std::string s = "set datafile commentschars '#'\n";
-              std::string title = e.name + (req.plane ? " section " + f->section.plane : " stroboscopic section");
-              s += "set title " + gnuplot_quote(title) + "\n";
-              s += "set xlabel " + gnuplot_quote(e.variables[static_cast<std::size_t>(ax)]) + "\n";
-              s += "set ylabel " + gnuplot_quote(e.variables[static_cast<std::size_t>(ay)]) + "\n";
-              s += "set key off\n";
-              const std::string u = " using " + std::to_string(ax + 3) + ":" + std::to_string(ay + 3);
-              // Twelve distinguishable colours, cycled over the orbits.
-              s += "colours = '#1f3f9f #d95f02 #1b9e77 #e7298a #66a61e #7570b3 #a6761d #e6ab02 #000000 #17becf #b22222 #808080'\n";
-              s += "plot for [k=0:" + std::to_string(runs.size() - 1) + "] " + gnuplot_quote(f->sys.output) + " index k" + u +
-                   " with points pt 7 ps 0.35 lc rgb word(colours, k % 12 + 1)\n";
-              render_png(f->sys.plot, s, 900, 800);
+              const std::string title = e.name + (req.plane ? " section " + f->section.plane : " stroboscopic section");
+              pipeline::plot_section_cloud(f->sys.output, f->sys.plot, title, e.variables[static_cast<std::size_t>(ax)],
+                                           e.variables[static_cast<std::size_t>(ay)], ax + 3, ay + 3, runs.size());
               cli::inform("poincare", "wrote " + f->sys.plot);
             }
             return all_ok ? cli::exit_ok : cli::exit_failure;

@@ -4,7 +4,8 @@ add_library(tapdyn_pipeline
   src/plots.cpp
   src/runs.cpp
   src/continuation.cpp
-  src/flow_sweep.cpp)
+  src/flow_sweep.cpp
+  src/dimension.cpp)
 add_library(tapdyn::pipeline ALIAS tapdyn_pipeline)
 target_include_directories(tapdyn_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tapdyn_pipeline

@@ -82,6 +82,59 @@ TEST_CASE("section residual does not grow with the absolute time", "[physics]") 
   CHECK_THAT(b.time - 1e6, WithinAbs(a.time, 1e-9));  // ulp(1e6) = 1.2e-10
 }
 
+TEST_CASE("Henon's trick: points on the plane by construction, same crossings as Brent", "[physics]") {
+  const Lorenz f{};
+  for (Method m : {Method::dopri5, Method::rkf78}) {
+    SectionOptions brent{.integrator = {.method = m, .atol = 1e-11, .rtol = 1e-11}};
+    SectionOptions henon = brent;
+    henon.henon = true;
+    const PoincareMap<Lorenz> pb(f, Lorenz::State(0, 0, 1), f.rho - 1.0, brent);
+    const PoincareMap<Lorenz> ph(f, Lorenz::State(0, 0, 1), f.rho - 1.0, henon);
+    Lorenz::State x(1.0, 1.0, 1.0);
+    x = pb(x);
+    double worst_plane = 0.0, worst_diff = 0.0, worst_time = 0.0;
+    for (int i = 0; i < 50; ++i) {  // one-step images of the same points: no chaotic divergence
+      const Crossing a = pb.next(x, 0.0), b = ph.next(x, 0.0);
+      REQUIRE(a.status == Status::ok);
+      REQUIRE(b.status == Status::ok);
+      CHECK(b.direction == a.direction);
+      worst_plane = std::max(worst_plane, std::abs(b.state(2) - (f.rho - 1.0)));
+      worst_diff = std::max(worst_diff, (a.state - b.state).cwiseAbs().maxCoeff());
+      worst_time = std::max(worst_time, std::abs(a.time - b.time));
+      x = a.state;
+    }
+    CAPTURE(to_string(m), worst_plane, worst_diff, worst_time);
+    // Every RK stage keeps n·x − u, so the residual is round-off of z ≈ 27 (ulp 3.6e-15) over
+    // a few dozen stage sums: 1e-13.
+    CHECK(worst_plane <= 1e-13);
+    // Both locate the same crossing; they differ by the integrator's error on the last piece
+    // (tolerance 1e-11 per step, amplified by the return map: one-step image errors of dopri5 at
+    // 1e-11 are ~2e-9 max, docs/performance.md) and, for dopri5, the interpolant's error.
+    CHECK(worst_diff <= 1e-7);
+    CHECK(worst_time <= 1e-8);
+  }
+}
+
+TEST_CASE("Henon's trick: crossing times of the linear flow match the closed form", "[physics]") {
+  const DampedRotation f{};
+  const PoincareMap<DampedRotation> p(f, DampedRotation::State(0, 1), 0.0,
+                                      {.integrator = {.method = Method::rkf78, .atol = 1e-14, .rtol = 1e-13},
+                                       .henon = true});
+  DampedRotation::State x(1.0, 0.0);
+  double t = 0.0;
+  for (int k = 1; k <= 5; ++k) {
+    const Crossing c = p.next(x, t);
+    REQUIRE(c.status == Status::ok);
+    const double tk = 2.0 * std::numbers::pi * k / f.omega;
+    CAPTURE(k, c.time - tk);
+    CHECK_THAT(c.time, WithinAbs(tk, 1e-10));  // the bound, as for Brent
+    CHECK_THAT(c.state(0), WithinAbs(std::exp(-f.lambda * tk), 1e-10));
+    CHECK(std::abs(c.state(1)) <= 1e-15);  // on the plane y = 0 by construction
+    x = c.state;
+    t = c.time;
+  }
+}
+
 TEST_CASE("linear flow: crossing times and states match the closed form", "[physics]") {
   const DampedRotation f{};
   for (Method m : {Method::dopri5, Method::rkf78}) {

@@ -430,4 +430,57 @@ FlowLyapunovResult lyapunov(const AnyFlow& f, const Eigen::VectorXd& ic, const F
   }, f);
 }
 
+void describe(const SectionRequest& r, const FlowInfo& e, Provenance& p) {
+  if (r.plane) {
+    std::string s;
+    for (Eigen::Index i = 0; i < r.plane->normal.size(); ++i) {
+      if (r.plane->normal(i) == 0.0) continue;
+      s += (s.empty() ? "" : " + ") + format_double(r.plane->normal(i)) + "*" + e.variables[static_cast<std::size_t>(i)];
+    }
+    p.add("plane", s + " = " + format_double(r.plane->offset));
+    p.add("direction", std::string(to_string(r.options.direction)));
+  } else {
+    p.add("strobe_phase", *r.strobe_phase);
+  }
+  p.add("crossings", r.crossings);
+  p.add("transient_crossings", r.transient);
+  p.add("time_limit", r.time_limit);
+  p.add("stepper", std::string(to_string(r.options.integrator.method)));
+  p.add("rtol", r.options.integrator.rtol);
+  p.add("atol", r.options.integrator.atol);
+  p.add("initial_dt", r.options.integrator.initial_dt);
+  p.add("max_dt", r.options.integrator.max_dt);
+  p.add("interior_samples", static_cast<long long>(r.options.interior_samples));
+  if (r.plane) p.add("locator", std::string(r.options.henon ? "Henon's trick" : "Brent on the interpolant"));
+}
+
+void append_crossing(std::string& row, const Crossing& c) {
+  append_double(row, c.time);
+  row += c.direction > 0 ? " 1" : " -1";
+  for (Eigen::Index i = 0; i < c.state.size(); ++i) {
+    row += ' ';
+    append_double(row, c.state(i));
+  }
+  row += '\n';
+}
+
+void write_section_table(const std::vector<SectionRun>& runs, const std::vector<std::vector<double>>& ics,
+                         const FlowInfo& e, Provenance prov, AtomicFile& out) {
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    std::string ic;
+    for (double v : ics[k]) ic += (ic.empty() ? "" : ",") + format_double(v);
+    prov.add("orbit " + std::to_string(k), "ic = " + ic + ", status = " + std::string(tapdyn::to_string(runs[k].status)) +
+                                               ", crossings = " + std::to_string(runs[k].points.size()) +
+                                               (runs[k].message.empty() ? "" : ", " + runs[k].message));
+  }
+  std::vector<std::string> cols{"t", "direction"};
+  for (const auto& v : e.variables) cols.push_back(v);
+  std::string text = table_header(prov, cols);
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    if (k > 0) text += "\n\n";
+    for (const auto& c : runs[k].points) append_crossing(text, c);
+  }
+  out.write(text);
+}
+
 }  // namespace tapdyn::flows

@@ -80,13 +80,7 @@ FlowSweepSummary run_flow_sweep(const FlowSweepConfig& c, Provenance p, AtomicFi
         for (const auto& x : run.points) {
           append_double(s, v);
           s += ' ' + std::to_string(j) + ' ' + std::to_string(++k) + ' ';
-          append_double(s, x.time);
-          s += x.direction > 0 ? " 1" : " -1";
-          for (Eigen::Index i = 0; i < x.state.size(); ++i) {
-            s += ' ';
-            append_double(s, x.state(i));
-          }
-          s += '\n';
+          flows::append_crossing(s, x);
         }
       }
     } catch (const std::exception& ex) {
@@ -115,26 +109,7 @@ FlowSweepSummary run_flow_sweep(const FlowSweepConfig& c, Provenance p, AtomicFi
     for (double v : ics[j]) s += (s.empty() ? "" : ",") + format_double(v);
     p.add("ic " + std::to_string(j), s);
   }
-  const auto& r = c.section;
-  if (r.plane) {
-    std::string s;
-    for (Eigen::Index i = 0; i < r.plane->normal.size(); ++i)
-      if (r.plane->normal(i) != 0.0)
-        s += (s.empty() ? "" : " + ") + format_double(r.plane->normal(i)) + "*" + e.variables[static_cast<std::size_t>(i)];
-    p.add("plane", s + " = " + format_double(r.plane->offset));
-    p.add("direction", std::string(flows::to_string(r.options.direction)));
-  } else {
-    p.add("strobe_phase", *r.strobe_phase);
-  }
-  p.add("crossings", r.crossings);
-  p.add("transient_crossings", r.transient);
-  p.add("time_limit", r.time_limit);
-  p.add("stepper", std::string(flows::to_string(r.options.integrator.method)));
-  p.add("rtol", r.options.integrator.rtol);
-  p.add("atol", r.options.integrator.atol);
-  p.add("initial_dt", r.options.integrator.initial_dt);
-  p.add("max_dt", r.options.integrator.max_dt);
-  p.add("interior_samples", static_cast<long long>(r.options.interior_samples));
+  flows::describe(c.section, e, p);
   if (!c.shard.whole()) p.add("shard", std::to_string(c.shard.index) + "/" + std::to_string(c.shard.count));
   p.add("orbits", std::to_string(sum.orbits) + ": " + std::to_string(sum.ok) + " ok, " +
                       std::to_string(sum.short_of_crossings) + " short of crossings (time limit), " +

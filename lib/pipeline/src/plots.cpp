@@ -97,4 +97,19 @@ void plot_lyapunov_convergence(const std::string& data, const std::string& png, 
   render_png(png, s, 1000, 300 + 250 * k);
 }
 
+void plot_section_cloud(const std::string& data, const std::string& png, const std::string& title,
+                        const std::string& xlabel, const std::string& ylabel, int col_x, int col_y, std::size_t blocks) {
+  std::string s = "set datafile commentschars '#'\n";
+  s += "set title " + gnuplot_quote(title) + "\n";
+  s += "set xlabel " + gnuplot_quote(xlabel) + "\n";
+  s += "set ylabel " + gnuplot_quote(ylabel) + "\n";
+  s += "set key off\n";
+  const std::string u = " using " + std::to_string(col_x) + ":" + std::to_string(col_y);
+  // Twelve distinguishable colours, cycled over the orbits.
+  s += "colours = '#1f3f9f #d95f02 #1b9e77 #e7298a #66a61e #7570b3 #a6761d #e6ab02 #000000 #17becf #b22222 #808080'\n";
+  s += "plot for [k=0:" + std::to_string(blocks - 1) + "] " + gnuplot_quote(data) + " index k" + u +
+       " with points pt 7 ps 0.35 lc rgb word(colours, k % 12 + 1)\n";
+  render_png(png, s, 900, 800);
+}
+
 }  // namespace tapdyn::pipeline

@@ -13,6 +13,7 @@
 
 #include "tapdyn/core/spec.hpp"
 #include "tapdyn/core/status.hpp"
+#include "tapdyn/core/table.hpp"
 #include "tapdyn/flows/lyapunov.hpp"
 #include "tapdyn/flows/poincare.hpp"
 #include "tapdyn/flows/systems.hpp"
@@ -77,6 +78,9 @@ struct SectionRequest {
 };
 /// Throws InvalidArgument naming the first bad field.
 void validate(const SectionRequest& r, const AnyFlow& f);
+/// Adds the section settings to a data file's provenance: "plane = 1*z = 27" and direction, or
+/// the strobe phase; crossings, transient, time limit and the integrator settings.
+void describe(const SectionRequest& r, const FlowInfo& e, Provenance& p);
 
 /// Recorded crossings of one orbit.
 struct SectionRun {
@@ -89,6 +93,15 @@ struct SectionRun {
 /// Integrates the flow from `ic` and records crossings until `crossings` are recorded or the
 /// time limit is reached. Stroboscopic points have direction +1 and times t0 + t_phi + kT.
 SectionRun run_section(const AnyFlow& f, const Eigen::VectorXd& ic, const SectionRequest& r);
+
+/// Appends one section row: t, direction (+1/−1) and the state, shortest round-trip numbers.
+void append_crossing(std::string& row, const Crossing& c);
+
+/// Writes a section data file: `prov` plus one "orbit k" line per run (its initial condition,
+/// status, crossings and message), the columns t, direction and the variables of `e`, and
+/// the runs' rows as blocks separated by two blank lines (gnuplot's `index`).
+void write_section_table(const std::vector<SectionRun>& runs, const std::vector<std::vector<double>>& ics,
+                         const FlowInfo& e, Provenance prov, AtomicFile& out);
 
 /// Lyapunov spectrum of a catalogue flow (see flow_lyapunov_spectrum).
 FlowLyapunovResult lyapunov(const AnyFlow& f, const Eigen::VectorXd& ic, const FlowLyapunovOptions& o);

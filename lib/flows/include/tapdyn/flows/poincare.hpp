@@ -34,6 +34,7 @@ struct SectionOptions {
   int interior_samples = 4;  ///< sign checks of n·x − c at interior points of each step (>= 0),
                              ///< so two crossings inside one step are still bracketed
   double time_tolerance = 1e-12;  ///< root tolerance in t, relative to the bracketing step
+  bool henon = false;  ///< locate the crossing by Hénon's trick instead of Brent on the interpolant
 };
 void validate(const SectionOptions& o);
 
@@ -107,6 +108,7 @@ class PoincareMap {
         }
         const int dir = gi > 0.0 && g_prev <= 0.0 ? 1 : (gi < 0.0 && g_prev >= 0.0 ? -1 : 0);
         if (dir != 0 && wanted(dir)) {
+          if (options_.henon) return henon_step(s.state_at(t_prev), t_prev, g_prev, t0, dir);
           const auto gt = [&](double t) { return g(s.state_at(t)); };
           // Relative to the bracket (a fraction of one step), so the residual |g| at the
           // image is ≈ |dg/dt|·time_tolerance·step, far below the integrator's own error.
@@ -146,6 +148,36 @@ class PoincareMap {
   const SectionOptions& options() const { return options_; }
 
  private:
+  /// M. Hénon, Physica D 5, 412 (1982): from (x_a, τ_a) just before the section, with
+  /// u = n·x − c = g_a there, integrate dx/du = f/(n·f), dτ/du = 1/(n·f) from u = g_a to 0
+  /// (adaptive, same method and tolerances). Every Runge–Kutta stage keeps the linear
+  /// invariant n·x − u, so the image lies on the plane to round-off by construction, and the
+  /// last piece of the orbit is integrated from the flow itself, not interpolated.
+  Crossing henon_step(const State& xa, double tau_a, double ga, double t0, int dir) const {
+    constexpr int d = State::RowsAtCompileTime;
+    const detail::Shifted<F> shifted{flow_, t0};
+    Eigen::VectorXd y(d + 1);
+    y.template head<d>() = xa;
+    y(d) = tau_a;
+    bool degenerate = false;
+    const auto sys = [&](const Eigen::VectorXd& z, Eigen::VectorXd& dz, double /*u*/) {
+      const State x = z.template head<d>();
+      State fx;
+      shifted(x, fx, z(d));
+      const double nf = normal_.dot(fx);
+      if (!(std::abs(nf) > 0.0)) degenerate = true;  // tangent to the plane: u is no coordinate
+      dz.resize(d + 1);
+      dz.template head<d>() = fx / nf;
+      dz(d) = 1.0 / nf;
+    };
+    detail::integrate_dynamic(sys, y, ga, 0.0, options_.integrator);
+    Crossing c;
+    c.state = y.template head<d>();
+    c.time = t0 + y(d);
+    c.direction = dir;
+    c.status = !degenerate && y.allFinite() && y(d) >= tau_a ? Status::ok : Status::non_finite;
+    return c;
+  }
   bool wanted(int dir) const {
     return options_.direction == Direction::both || (dir > 0) == (options_.direction == Direction::positive);
   }

@@ -27,4 +27,9 @@ void plot_scan2d(const std::string& data, const std::string& png, const std::str
 /// Running Lyapunov estimates after each block: rows (iterations, λ_1..λ_k).
 void plot_lyapunov_convergence(const std::string& data, const std::string& png, const std::string& title, int k);
 
+/// Section points as a point cloud: columns `col_x`, `col_y` (1-based) of `data`, one colour
+/// per block (`blocks` orbits separated by two blank lines).
+void plot_section_cloud(const std::string& data, const std::string& png, const std::string& title,
+                        const std::string& xlabel, const std::string& ylabel, int col_x, int col_y, std::size_t blocks);
+
 }  // namespace tapdyn::pipeline
