@@ -41,6 +41,39 @@ TEST_CASE("AtomicFile shows the file only after commit", "[unit]") {
   fs::remove_all(d);
 }
 
+TEST_CASE("AtomicFile replaces an existing file whole and leaves no temporary", "[unit]") {
+  const fs::path d = temp_dir();
+  const std::string path = (d / "out.dat").string();
+  const auto slurp = [&] {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  {
+    AtomicFile f(path);
+    f.write("old\n");
+    f.commit();
+  }
+  {
+    AtomicFile f(path);
+    f.write("new, longer content\n");
+    CHECK(slurp() == "old\n");  // the old file stays whole until the commit
+    f.commit();
+  }
+  CHECK(slurp() == "new, longer content\n");
+  {
+    AtomicFile f(path);
+    f.write("abandoned");
+  }  // no commit: the previous file is untouched
+  CHECK(slurp() == "new, longer content\n");
+  int entries = 0;
+  for (const auto& e : fs::directory_iterator(d)) {
+    ++entries;
+    CHECK(e.path().filename().string().find(".tmp.") == std::string::npos);
+  }
+  CHECK(entries == 1);
+  fs::remove_all(d);
+}
+
 TEST_CASE("table header round-trips through read_table_text", "[unit]") {
   const fs::path d = temp_dir();
   const std::string path = (d / "t.dat").string();

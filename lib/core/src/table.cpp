@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "tapdyn/core/table.hpp"
 
+#include <fcntl.h>
+#include <linux/fs.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -86,6 +89,12 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   if (!file_) {
     throw IoError("cannot write output file '" + path_ + "': " + std::strerror(errno));
   }
+  // A 1 MiB buffer: with stdio's default 4 KiB a 13 MB sweep file took 3249 write(2) calls
+  // (the hand-written baseline 27), a serial cost inside the sweep's writer. glibc ignores
+  // the size unless the buffer is given.
+  constexpr std::size_t buffer_size = std::size_t{1} << 20;
+  buffer_ = std::make_unique_for_overwrite<char[]>(buffer_size);
+  std::setvbuf(file_, buffer_.get(), _IOFBF, buffer_size);
 }
 
 AtomicFile::~AtomicFile() {
@@ -100,6 +109,22 @@ void AtomicFile::write(std::string_view bytes) {
     throw IoError("write to '" + path_ + "' failed: " + reason);
   }
 }
+
+namespace {
+/// Puts `tmp` in place of `path` atomically: at every instant `path` is the complete old file
+/// or the complete new one. An existing `path` is swapped with renameat2(RENAME_EXCHANGE) and
+/// the old file (now under `tmp`) removed: ext4 (auto_da_alloc) makes a rename *over* an
+/// existing file write the new file's data out first, which cost 4-16 ms of serial time per
+/// 13 MB here (docs/performance.md), while the exchange does not. Filesystems without the
+/// exchange (EINVAL, ENOSYS) get a plain rename.
+bool replace(const std::string& tmp, const std::string& path) {
+  if (::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, path.c_str(), RENAME_EXCHANGE) == 0) {
+    std::remove(tmp.c_str());
+    return true;
+  }
+  return std::rename(tmp.c_str(), path.c_str()) == 0;  // no file to exchange with, or no support
+}
+}  // namespace
 
 void AtomicFile::commit() {
   if (done_) return;
@@ -121,7 +146,7 @@ void AtomicFile::commit() {
   const bool ok = std::fflush(file_) == 0;
   const int close_rc = std::fclose(file_);
   file_ = nullptr;
-  if (!ok || close_rc != 0 || std::rename(tmp_.c_str(), path_.c_str()) != 0) {
+  if (!ok || close_rc != 0 || !replace(tmp_, path_)) {
     const std::string reason = std::strerror(errno);
     std::remove(tmp_.c_str());
     throw IoError("cannot finish output file '" + path_ + "': " + reason);

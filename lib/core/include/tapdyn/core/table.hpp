@@ -4,6 +4,7 @@
 /// whitespace-separated numbers, written atomically (temporary file + rename).
 /// The format is described in docs/formats.md.
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -55,6 +56,7 @@ class AtomicFile {
   std::string path_;
   std::string tmp_;
   std::FILE* file_ = nullptr;
+  std::unique_ptr<char[]> buffer_;  ///< stdio buffer of the temporary (glibc ignores a size without one)
   bool done_ = false;
   bool direct_ = false;  ///< existing device or pipe: written in place, never renamed over
 };
