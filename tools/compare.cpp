@@ -46,14 +46,7 @@ cli::Subcommand add_compare(CLI::App& app) {
             for (const auto& s : f->sets) dem::apply_setting(c, s);
             if (f->plot) require_gnuplot();
             const std::filesystem::path dir(f->dir);
-            {
-              std::filesystem::path probe = std::filesystem::absolute(dir);
-              while (!std::filesystem::exists(probe) && probe.has_parent_path() && probe != probe.parent_path())
-                probe = probe.parent_path();
-              if (!std::filesystem::is_directory(probe))
-                throw IoError("output directory '" + f->dir + "': '" + probe.string() + "' is not a directory");
-              check_writable((probe / ".tapdyn-probe").string(), "output directory");
-            }
+            check_output_directory(f->dir);
             const bsr::Comparison r = bsr::compare(c, f->options, f->fit);
             if (r.dem.status != Status::ok) {
               cli::inform("compare", "error: DEM run: " + r.dem.message + "; nothing written");

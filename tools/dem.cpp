@@ -35,15 +35,7 @@ cli::Subcommand add_dem(CLI::App& app) {
             if (f->plot) require_gnuplot();
             // Check the directory before the run; create it only after a successful one.
             const std::filesystem::path dir(f->dir);
-            {
-              // The nearest existing ancestor must be a writable directory.
-              std::filesystem::path probe = std::filesystem::absolute(dir);
-              while (!std::filesystem::exists(probe) && probe.has_parent_path() && probe != probe.parent_path())
-                probe = probe.parent_path();
-              if (!std::filesystem::is_directory(probe))
-                throw IoError("output directory '" + f->dir + "': '" + probe.string() + "' is not a directory");
-              check_writable((probe / ".tapdyn-probe").string(), "output directory");
-            }
+            check_output_directory(f->dir);
             dem::RunOptions opt = setup.options;
             opt.progress = true;
             const dem::RunResult r = dem::run(setup.params, setup.y0, setup.v0, opt);

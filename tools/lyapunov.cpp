@@ -10,6 +10,7 @@
 #include "subcommands.hpp"
 #include "tapdyn/analysis/lyapunov.hpp"
 #include "tapdyn/core/error.hpp"
+#include "tapdyn/pipeline/flow_runs.hpp"
 #include "tapdyn/pipeline/plots.hpp"
 #include "tapdyn/pipeline/runs.hpp"
 
@@ -49,78 +50,11 @@ int run_flow_lyapunov(Flags& f, CLI::App& sub) {
   std::vector<flows::FlowLyapunovResult> results;
   for (const auto& ic : ics)
     results.push_back(flows::lyapunov(flow, Eigen::Map<const Eigen::VectorXd>(ic.data(), static_cast<Eigen::Index>(ic.size())), o));
-  const int d = flows::dimension(flow);
-  const int k = o.exponents == 0 ? d : o.exponents;
-  std::string t;
+  std::cout << pipeline::flow_lyapunov_report(flow, ics, o, results);
   bool failed = false;
-  const auto pad = [](std::string s, std::size_t w) {
-    if (s.size() < w) s.insert(0, w - s.size(), ' ');
-    return s;
-  };
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    const auto& r = results[i];
-    std::string ic;
-    for (std::size_t j = 0; j < ics[i].size(); ++j) ic += (j ? ", " : "") + format_double(ics[i][j]);
-    t += e.name + " from (" + ic + "): time " + format_double(o.time) + " after " + format_double(o.transient) +
-         " transient, QR every " + format_double(o.interval) + ", " + std::to_string(o.blocks) + " blocks, " +
-         std::string(flows::to_string(o.integrator.method)) + " rtol " + format_double(o.integrator.rtol) + " atol " +
-         format_double(o.integrator.atol) + "\n";
-    if (r.status != Status::ok) {
-      t += "  status " + std::string(to_string(r.status)) + ": " + r.message + "\n";
-      failed = true;
-      continue;
-    }
-    t += "  i  " + pad("lambda_i (per unit time)", 26) + pad("stderr", 12) + "\n";
-    for (int j = 0; j < r.exponents.size(); ++j) {
-      char se[32];
-      std::snprintf(se, sizeof se, "%.3g", r.standard_errors(j));
-      t += "  " + std::to_string(j + 1) + "  " + pad(format_double(r.exponents(j)), 26) + pad(se, 12) + "\n";
-    }
-    if (k == d) {
-      t += "  sum = " + format_double(r.exponents.sum());
-      if (!e.divergence.empty())
-        t += "   div f = " + e.divergence + " = " +
-             format_double(flows::divergence(flow, Eigen::VectorXd::Zero(d), 0.0));
-      t += "   Kaplan-Yorke dimension = " + format_double(analysis::kaplan_yorke_dimension(r.exponents)) + "\n";
-    }
-  }
-  std::cout << t;
+  for (const auto& r : results) failed = failed || r.status != Status::ok;
   if (out) {
-    Provenance p{"lyapunov", cli::command_line(), {}, {}};
-    p.add("system", e.name);
-    for (const auto& a : flows::parameters(flow)) p.add(a.name, a.value);
-    for (std::size_t i = 0; i < ics.size(); ++i) {
-      std::string ic;
-      for (double v : ics[i]) ic += (ic.empty() ? "" : ",") + format_double(v);
-      p.add("ic " + std::to_string(i), ic);
-      p.add("status " + std::to_string(i), std::string(to_string(results[i].status)) +
-                                              (results[i].message.empty() ? "" : ": " + results[i].message));
-    }
-    p.add("time", o.time);
-    p.add("transient", o.transient);
-    p.add("interval", o.interval);
-    p.add("blocks", static_cast<long long>(o.blocks));
-    p.add("exponents", static_cast<long long>(k));
-    p.add("stepper", std::string(flows::to_string(o.integrator.method)));
-    p.add("rtol", o.integrator.rtol);
-    p.add("atol", o.integrator.atol);
-    p.add("initial_dt", o.integrator.initial_dt);
-    p.add("max_dt", o.integrator.max_dt);
-    p.note("method: variational equations with the flow, QR (Householder) every interval; Benettin et al., Meccanica 15, 9 (1980)");
-    p.note("rows: one per initial condition whose run is ok; exponents per unit time; stderr over blocks");
-    std::vector<std::string> cols{"ic"};
-    for (int j = 1; j <= k; ++j) cols.push_back("lambda_" + std::to_string(j));
-    for (int j = 1; j <= k; ++j) cols.push_back("stderr_" + std::to_string(j));
-    std::string rows = table_header(p, cols);
-    for (std::size_t i = 0; i < results.size(); ++i) {
-      const auto& r = results[i];
-      if (r.status != Status::ok) continue;
-      rows += std::to_string(i);
-      for (int j = 0; j < r.exponents.size(); ++j) rows += " " + format_double(r.exponents(j));
-      for (int j = 0; j < r.standard_errors.size(); ++j) rows += " " + format_double(r.standard_errors(j));
-      rows += "\n";
-    }
-    out->write(rows);
+    pipeline::write_flow_lyapunov_table(flow, ics, o, results, Provenance{"lyapunov", cli::command_line(), {}, {}}, *out);
     out->commit();
     cli::inform("lyapunov", "wrote " + f.sys.output);
   }

@@ -5,7 +5,8 @@ add_library(tapdyn_pipeline
   src/runs.cpp
   src/continuation.cpp
   src/flow_sweep.cpp
-  src/dimension.cpp)
+  src/dimension.cpp
+  src/flow_runs.cpp)
 add_library(tapdyn::pipeline ALIAS tapdyn_pipeline)
 target_include_directories(tapdyn_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tapdyn_pipeline

@@ -182,6 +182,14 @@ void check_writable(const std::string& path, std::string_view what) {
   }
 }
 
+void check_output_directory(const std::string& dir) {
+  namespace fs = std::filesystem;
+  fs::path probe = fs::absolute(fs::path(dir));
+  while (!fs::exists(probe) && probe.has_parent_path() && probe != probe.parent_path()) probe = probe.parent_path();
+  if (!fs::is_directory(probe)) throw IoError("output directory '" + dir + "': '" + probe.string() + "' is not a directory");
+  check_writable((probe / ".tapdyn-probe").string(), "output directory");
+}
+
 std::string table_header(const Provenance& p, const std::vector<std::string>& columns) {
   std::string s = p.render();
   s += "#";

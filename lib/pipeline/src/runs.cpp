@@ -125,20 +125,7 @@ void write_lyapunov_table(const RunSpec& s, const analysis::LyapunovOptions& o,
   detail::describe_options("", o, p);
   p.note("method: QR (Householder) re-orthonormalisation every iteration; Benettin et al., Meccanica 15, 9 (1980)");
   p.note("rows: one per initial condition whose orbit stayed finite; ic indexes the ic lines above; stderr over blocks");
-  const int k = n_exponents(o, s);
-  std::vector<std::string> cols{"ic"};
-  for (int j = 1; j <= k; ++j) cols.push_back("lambda_" + std::to_string(j));
-  for (int j = 1; j <= k; ++j) cols.push_back("stderr_" + std::to_string(j));
-  std::string rows = table_header(p, cols);
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    const auto& r = results[i];
-    if (r.status != Status::ok) continue;
-    rows += std::to_string(i);
-    for (int j = 0; j < r.exponents.size(); ++j) rows += " " + format_double(r.exponents(j));
-    for (int j = 0; j < r.standard_errors.size(); ++j) rows += " " + format_double(r.standard_errors(j));
-    rows += "\n";
-  }
-  out.write(rows);
+  out.write(exponent_table(p, n_exponents(o, s), results));
 }
 
 void write_lyapunov_convergence(const analysis::LyapunovResult& r, const analysis::LyapunovOptions& o,

@@ -65,6 +65,10 @@ class AtomicFile {
 /// creating it; throws IoError otherwise. "-" is always fine.
 void check_writable(const std::string& path, std::string_view what);
 
+/// Checks that directory `dir` exists and is writable, or could be created: its nearest
+/// existing ancestor is a writable directory. Creates nothing; throws IoError otherwise.
+void check_output_directory(const std::string& dir);
+
 /// Header of a data file: provenance block, then "# " + column names.
 std::string table_header(const Provenance& p, const std::vector<std::string>& columns);
 

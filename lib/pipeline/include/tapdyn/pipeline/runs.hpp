@@ -10,6 +10,8 @@
 #include "tapdyn/analysis/lyapunov.hpp"
 #include "tapdyn/analysis/orbit.hpp"
 #include "tapdyn/core/spec.hpp"
+#include "tapdyn/core/number.hpp"
+#include "tapdyn/core/status.hpp"
 #include "tapdyn/core/table.hpp"
 
 namespace tapdyn::pipeline {
@@ -47,6 +49,25 @@ namespace tapdyn::pipeline {
 /// with standard errors, and for full spectra the sum, ⟨ln|det J|⟩ and the Kaplan–Yorke dimension.
 std::string lyapunov_report(const RunSpec& s, const analysis::LyapunovOptions& o,
                             const std::vector<analysis::LyapunovResult>& results);
+
+/// Column names ic, lambda_1..k, stderr_1..k and one row per result whose status is ok
+/// (`ic` is the index into the initial conditions). R has status, exponents, standard_errors.
+template <class R>
+std::string exponent_table(const Provenance& p, int k, const std::vector<R>& results) {
+  std::vector<std::string> cols{"ic"};
+  for (int j = 1; j <= k; ++j) cols.push_back("lambda_" + std::to_string(j));
+  for (int j = 1; j <= k; ++j) cols.push_back("stderr_" + std::to_string(j));
+  std::string rows = table_header(p, cols);
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const auto& r = results[i];
+    if (r.status != Status::ok) continue;
+    rows += std::to_string(i);
+    for (int j = 0; j < r.exponents.size(); ++j) rows += " " + format_double(r.exponents(j));
+    for (int j = 0; j < r.standard_errors.size(); ++j) rows += " " + format_double(r.standard_errors(j));
+    rows += "\n";
+  }
+  return rows;
+}
 
 /// Data file of the spectra: one row per IC whose run is ok, columns lambda_1..k stderr_1..k.
 void write_lyapunov_table(const RunSpec& s, const analysis::LyapunovOptions& o,
