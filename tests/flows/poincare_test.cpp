@@ -115,6 +115,27 @@ TEST_CASE("Henon's trick: points on the plane by construction, same crossings as
   }
 }
 
+TEST_CASE("Henon's trick on a downward crossing (u integrated backwards) matches Brent", "[physics]") {
+  // Direction negative: the bracket starts above the plane (g > 0), so u runs from g down to 0.
+  const Lorenz f{};
+  SectionOptions brent{.integrator = {.method = Method::rkf78, .atol = 1e-12, .rtol = 1e-12},
+                       .direction = Direction::negative};
+  SectionOptions henon = brent;
+  henon.henon = true;
+  const PoincareMap<Lorenz> pb(f, Lorenz::State(0, 0, 1), f.rho - 1.0, brent);
+  const PoincareMap<Lorenz> ph(f, Lorenz::State(0, 0, 1), f.rho - 1.0, henon);
+  Lorenz::State x = pb(Lorenz::State(1.0, 1.0, 1.0));
+  for (int i = 0; i < 20; ++i) {
+    const Crossing a = pb.next(x, 0.0), b = ph.next(x, 0.0);
+    REQUIRE(a.status == Status::ok);
+    REQUIRE(b.status == Status::ok);
+    CHECK(b.direction == -1);
+    CHECK(std::abs(b.state(2) - (f.rho - 1.0)) <= 1e-13);  // on the plane by construction
+    CHECK((a.state - b.state).cwiseAbs().maxCoeff() <= 1e-8);  // rkf78 at 1e-12: image errors ~1e-11
+    x = a.state;
+  }
+}
+
 TEST_CASE("Henon's trick: crossing times of the linear flow match the closed form", "[physics]") {
   const DampedRotation f{};
   const PoincareMap<DampedRotation> p(f, DampedRotation::State(0, 1), 0.0,
