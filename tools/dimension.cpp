@@ -93,8 +93,8 @@ cli::Subcommand add_dimension(CLI::App& app) {
               for (const auto& a : flows::parameters(flow)) prov.add(a.name, a.value);
               flows::describe(req, e, prov);
             } else {
-              if (!f->section.plane.empty() || f->section.strobe_opt->count() > 0)
-                throw InvalidArgument("--plane and --strobe apply to flows; " + f->sys.system + " is a map");
+              if (!f->section.plane.empty() || f->section.strobe_opt->count() > 0 || f->section.henon)
+                throw InvalidArgument("--plane, --strobe and --henon apply to flows; " + f->sys.system + " is a map");
               const pipeline::RunSpec spec{f->sys.system, f->sys.assignments(), f->sys.initial_conditions()};
               pipeline::validate(spec);
               if (spec.ics.size() > 1) throw InvalidArgument("--ic: give one initial condition");

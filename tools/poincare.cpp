@@ -58,7 +58,7 @@ cli::Subcommand add_poincare(CLI::App& app) {
       "         tapdyn poincare --system duffing --strobe 0 --crossings 5000 --transient 100 -o duffing.dat\n"
       "Columns: t (crossing time, time units), direction (+1: n.x increasing, -1: decreasing; +1 for --strobe),\n"
       "then every state variable by name. Several --ic: one block per orbit, separated by two blank lines.\n"
-      "Crossings are located by Brent's method on the integrator's continuous extension (docs/poincare.md).\n"
+      "Crossings are located by Brent's method on the integrator's continuous extension, or with --henon by Henon's trick (docs/poincare.md).\n"
       "Exit 1 (file still written, status in its header) if an orbit stops reaching the section within --time\n"
       "or the integration fails; exit 2 for bad input.");
   cli::add_system_flags(*sub, f->sys);

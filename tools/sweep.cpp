@@ -112,7 +112,7 @@ cli::Subcommand add_sweep(CLI::App& app) {
   cli::add_thread_flag(*sub, f->sys);
   return {sub, [f, sub]() {
             if (flows::is_flow(f->sys.system)) return run_flow(*f, *sub);
-            for (const char* flag : {"--plane", "--strobe", "--direction", "--crossings", "--time", "--interior-samples",
+            for (const char* flag : {"--plane", "--strobe", "--direction", "--crossings", "--time", "--interior-samples", "--henon",
                                      "--stepper", "--rtol", "--atol", "--initial-dt", "--max-dt"})
               if (sub->get_option(flag)->count() > 0)
                 throw InvalidArgument(std::string(flag) + " applies to flows; " + f->sys.system + " is a map");

@@ -78,7 +78,8 @@ TEST_CASE("section residual does not grow with the absolute time", "[physics]") 
   // equal to the integrator's rounding, since f does not depend on t.
   Lorenz::State y(1.0, 1.0, 1.0);
   const Crossing a = p.next(y, 0.0), b = p.next(y, 1e6);
-  CHECK((a.state - b.state).cwiseAbs().maxCoeff() <= 1e-12);
+  // f ignores t, so the local-time search takes bit-identical steps from either start.
+  CHECK(a.state == b.state);
   CHECK_THAT(b.time - 1e6, WithinAbs(a.time, 1e-9));  // ulp(1e6) = 1.2e-10
 }
 
@@ -176,6 +177,29 @@ TEST_CASE("linear flow: crossing times and states match the closed form", "[phys
       t = c.time;
     }
   }
+}
+
+TEST_CASE("Henon's trick falls back to Brent where the orbit turns inside the bracket", "[unit]") {
+  // From (0.6, 0.16) on y = (s − 1)², one dopri5 step [0.6, 2.6] (exact for this quadratic flow)
+  // brackets the upward crossing of y = 0.25 at s = 1.5, but at the bracket's start ẏ = −0.8:
+  // the orbit moves away from the plane first, so u = y − 0.25 is no coordinate there and
+  // Hénon's integration in u cannot reach the root. The locator must fall back to Brent.
+  const IntegratorOptions coarse{.initial_dt = 2.0, .max_dt = 2.0};
+  SectionOptions o{.integrator = coarse, .direction = Direction::positive, .max_time = 2.5, .interior_samples = 0};
+  o.henon = true;
+  const PoincareMap<Parabola> up(Parabola{}, Parabola::State(0, 1), 0.25, o);
+  const Crossing c = up.next(Parabola::State(0.6, 0.16), 0.0);
+  REQUIRE(c.status == Status::ok);
+  CHECK(c.direction == 1);
+  CHECK_THAT(c.time, WithinAbs(0.9, 1e-12));       // s = 1.5; the interpolant is exact, Brent to 1e-12
+  CHECK_THAT(c.state(1), WithinAbs(0.25, 1e-12));
+  // A crossing past max_time is not reported, with Hénon's trick as with Brent.
+  SectionOptions short_o = o;
+  short_o.max_time = 0.8;
+  short_o.integrator.method = Method::dopri5;
+  const Crossing late = PoincareMap<Parabola>(Parabola{}, Parabola::State(0, 1), 0.25, short_o).next(Parabola::State(0.6, 0.16));
+  CHECK(late.status == Status::non_finite);
+  CHECK(late.timed_out);
 }
 
 TEST_CASE("two crossings inside one coarse step are both found", "[unit]") {

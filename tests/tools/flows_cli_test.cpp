@@ -113,6 +113,8 @@ TEST_CASE("poincare bad input: one line, exit 2, no file", "[unit]") {
       {"poincare --system lorenz --strobe 0", "forced"},
       {"poincare --system duffing --strobe 0 --plane x=0", "only one"},
       {"poincare --system lorenz --plane z=27 --axes x,w", "--axes"},
+      {"poincare --system duffing --strobe 0 --henon", "--henon locates crossings of a --plane section"},
+      {"sweep --system henon --param a=1:1.4:3 --henon", "--henon applies to flows"},
   };
   for (const auto& c : cases) {
     CAPTURE(c.args);

@@ -5,6 +5,7 @@
 #include <gsl/gsl_min.h>
 
 #include <algorithm>
+#include <exception>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -147,9 +148,24 @@ Comparison compare(const dem::DemCase& c, const CaseOptions& o_in, const FitOpti
       f.message = "misfit smallest at the bracket edge m0 = " + format_double(f.m0_start * std::exp(xbest)) +
                   "; widen the bracket";
     } else {
+      // C++ exceptions must not unwind through GSL's C frames: the callback stores the first
+      // one, returns a large misfit, and it is rethrown after the minimiser is freed.
+      struct Callback {
+        decltype(eval)* fn;
+        std::exception_ptr error;
+      } cb{&eval, nullptr};
       gsl_function F;
-      F.function = [](double x, void* p) { return (*static_cast<decltype(eval)*>(p))(x); };
-      F.params = &eval;
+      F.function = [](double x, void* p) {
+        auto* cbp = static_cast<Callback*>(p);
+        if (cbp->error) return 1e300;
+        try {
+          return (*cbp->fn)(x);
+        } catch (...) {
+          cbp->error = std::current_exception();
+          return 1e300;
+        }
+      };
+      F.params = &cb;
       gsl_error_handler_t* old = gsl_set_error_handler_off();
       gsl_min_fminimizer* m = gsl_min_fminimizer_alloc(gsl_min_fminimizer_brent);
       int st = gsl_min_fminimizer_set_with_values(m, &F, xbest, fbest, xs[kb - 1], fs[kb - 1], xs[kb + 1], fs[kb + 1]);
@@ -177,6 +193,7 @@ Comparison compare(const dem::DemCase& c, const CaseOptions& o_in, const FitOpti
       }
       gsl_min_fminimizer_free(m);
       gsl_set_error_handler(old);
+      if (cb.error) std::rethrow_exception(cb.error);
     }
     f.m0 = f.m0_start * std::exp(xbest);
     f.misfit = fbest;
@@ -194,8 +211,9 @@ Comparison compare(const dem::DemCase& c, const CaseOptions& o_in, const FitOpti
   out.ke_dem.clear();
   for (std::size_t i = 0; i < out.times.size() && i < out.dem.samples.size(); ++i) out.ke_dem.push_back(out.dem.samples[i].ke);
   out.ke_bsr.assign(out.bsr.ke.begin(), out.bsr.ke.begin() + static_cast<std::ptrdiff_t>(std::min(rows, out.bsr.ke.size())));
-  out.ke_max_dem = *std::max_element(out.ke_dem.begin(), out.ke_dem.end());
-  out.ke_max_bsr = *std::max_element(out.ke_bsr.begin(), out.ke_bsr.end());
+  // Empty when a run failed before its first output: no maximum, the curves normalise to 0.
+  out.ke_max_dem = out.ke_dem.empty() ? 0.0 : *std::max_element(out.ke_dem.begin(), out.ke_dem.end());
+  out.ke_max_bsr = out.ke_bsr.empty() ? 0.0 : *std::max_element(out.ke_bsr.begin(), out.ke_bsr.end());
   double sq = 0.0;
   const std::size_t nk = std::min(out.ke_dem.size(), out.ke_bsr.size());
   out.ke_max_difference = 0.0;

@@ -85,6 +85,8 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
     return;
   }
   tmp_ = path_ + ".tmp." + std::to_string(::getpid());
+  constexpr std::size_t buffer_size = std::size_t{1} << 20;
+  buffer_ = std::make_unique_for_overwrite<char[]>(buffer_size);  // before fopen: nothing to leak if it throws
   file_ = std::fopen(tmp_.c_str(), "wb");
   if (!file_) {
     throw IoError("cannot write output file '" + path_ + "': " + std::strerror(errno));
@@ -92,8 +94,6 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   // A 1 MiB buffer: with stdio's default 4 KiB a 13 MB sweep file took 3249 write(2) calls
   // (the hand-written baseline 27), a serial cost inside the sweep's writer. glibc ignores
   // the size unless the buffer is given.
-  constexpr std::size_t buffer_size = std::size_t{1} << 20;
-  buffer_ = std::make_unique_for_overwrite<char[]>(buffer_size);
   std::setvbuf(file_, buffer_.get(), _IOFBF, buffer_size);
 }
 
@@ -117,8 +117,14 @@ namespace {
 /// existing file write the new file's data out first, which cost 4-16 ms of serial time per
 /// 13 MB here (docs/performance.md), while the exchange does not. Filesystems without the
 /// exchange (EINVAL, ENOSYS) get a plain rename.
+/// The guarantee is against interruption and failure of the process; after a power loss the
+/// new file's data may be missing, as nothing is synced (docs/formats.md). A `path` that has
+/// become a directory is left to rename, which fails on it. If removing the old copy fails,
+/// it stays behind as `tmp` (the new file is in place; not treated as an error).
 bool replace(const std::string& tmp, const std::string& path) {
-  if (::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, path.c_str(), RENAME_EXCHANGE) == 0) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(std::filesystem::symlink_status(path, ec)) &&
+      ::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, path.c_str(), RENAME_EXCHANGE) == 0) {
     std::remove(tmp.c_str());
     return true;
   }
@@ -141,8 +147,8 @@ void AtomicFile::commit() {
     return;
   }
   // No fsync: the rename alone makes FILE appear whole or not at all to every reader, and
-  // an interrupted or failed run leaves no FILE. An fsync would add durability against a
-  // power loss only, for ~35 ms per 13 MB (docs/performance.md).
+  // an interrupted or failed run leaves no FILE. Without it a power loss can leave FILE
+  // empty or partial; an fsync would prevent that for ~35 ms per 13 MB (docs/performance.md).
   const bool ok = std::fflush(file_) == 0;
   const int close_rc = std::fclose(file_);
   file_ = nullptr;

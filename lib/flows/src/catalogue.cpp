@@ -289,6 +289,8 @@ void validate(const SectionRequest& r, const AnyFlow& f) {
     if (!std::isfinite(*r.strobe_phase)) throw InvalidArgument("--strobe = " + format_double(*r.strobe_phase) + "; must be finite");
     (void)forcing_period(f);
   }
+  if (r.strobe_phase && r.options.henon)
+    throw InvalidArgument("--henon locates crossings of a --plane section; a --strobe section samples at fixed times");
   if (r.crossings < 1) throw InvalidArgument("--crossings = " + std::to_string(r.crossings) + "; must be >= 1");
   if (r.transient < 0) throw InvalidArgument("--transient = " + std::to_string(r.transient) + "; must be >= 0");
   if (!(r.time_limit > 0.0) || !std::isfinite(r.time_limit))

@@ -62,7 +62,9 @@ FlowSweepSummary run_flow_sweep(const FlowSweepConfig& c, Provenance p, AtomicFi
   // Per grid value and IC: 0 ok, 1 short of crossings (time limit), 2 failed; and the message.
   std::vector<std::vector<int>> outcome(static_cast<std::size_t>(n));
   std::vector<std::vector<std::string>> messages(static_cast<std::size_t>(n));
-  std::string error;  // an exception inside the parallel region (rethrown after it)
+  // Exceptions inside the parallel region, per grid value; the lowest value's is rethrown
+  // unchanged after it, so the error does not depend on the thread count.
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n));
   const int nt = c.threads > 0 ? c.threads : omp_get_max_threads();
 #pragma omp parallel for schedule(dynamic, 1) num_threads(nt)
   for (long long g = 0; g < n; ++g) {
@@ -83,12 +85,12 @@ FlowSweepSummary run_flow_sweep(const FlowSweepConfig& c, Provenance p, AtomicFi
           flows::append_crossing(s, x);
         }
       }
-    } catch (const std::exception& ex) {
-#pragma omp critical(tapdyn_flow_sweep_error)
-      if (error.empty()) error = ex.what();
+    } catch (...) {
+      errors[gi] = std::current_exception();
     }
   }
-  if (!error.empty()) throw InvalidArgument(error);
+  for (const auto& err : errors)
+    if (err) std::rethrow_exception(err);
   FlowSweepSummary sum;
   for (std::size_t g = 0; g < outcome.size(); ++g)
     for (std::size_t j = 0; j < outcome[g].size(); ++j) {

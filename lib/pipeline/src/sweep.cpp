@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <climits>
 #include <exception>
 #include <charconv>
 #include <cmath>
@@ -144,7 +145,9 @@ struct alignas(64) Slot {
 /// finished position in order, so writing overlaps the other threads' computing instead of
 /// running after each batch. Positions are processed in windows of `window` slots (bounding
 /// memory); slot strings keep their capacity from one window to the next. An exception from
-/// compute or emit stops the work and is rethrown after the parallel region.
+/// compute stops the positions after it (those before it still run), so the exception of the
+/// lowest failing position is rethrown after the parallel region, whatever the thread count;
+/// one from emit (an I/O error) stops everything.
 template <class Compute, class Emit>
 void ordered_parallel(long long begin, long long end, int nt, Compute&& compute, Emit&& emit) {
   if (begin >= end) return;
@@ -153,7 +156,8 @@ void ordered_parallel(long long begin, long long end, int nt, Compute&& compute,
   omp_lock_t writer;
   omp_init_lock(&writer);
   long long next = begin;  // first position not yet emitted (read and written under `writer`)
-  std::exception_ptr error;
+  std::exception_ptr error;                      // written under `writer`
+  std::atomic<long long> error_at{LLONG_MAX};    // lowest position whose compute threw
   std::atomic<bool> failed{false};
   const auto drain = [&](long long w0, long long w1) {  // caller holds `writer` (or runs alone)
     while (next < w1 && !failed.load(std::memory_order_relaxed)) {
@@ -181,12 +185,15 @@ void ordered_parallel(long long begin, long long end, int nt, Compute&& compute,
 #pragma omp parallel for schedule(dynamic, 1) num_threads(nt)
     for (long long k = w0; k < w1; ++k) {
       Slot& sl = slots[static_cast<std::size_t>(k - w0)];
-      if (!failed.load(std::memory_order_relaxed)) {
+      if (k < error_at.load()) {
         try {
           compute(k, sl);
         } catch (...) {
           omp_set_lock(&writer);
-          if (!error) error = std::current_exception();
+          if (k < error_at.load()) {
+            error = std::current_exception();
+            error_at.store(k);
+          }
           failed.store(true);
           omp_unset_lock(&writer);
         }
@@ -310,6 +317,7 @@ Tally sweep_typed(const SweepConfig& c, const MapInfo& entry, AtomicFile& points
     for (long long k = begin; k < end; ++k) {
       const double v = c.param.value(grid_index(k));
       const M map = std::get<M>(maps::make_map(c.system, sets_with(c.sets, c.param.name, v)));
+      std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n_ic));
 #pragma omp parallel for schedule(dynamic, 1) num_threads(nt)
       for (int j = 0; j < n_ic; ++j) {
         const auto uj = static_cast<std::size_t>(j);
@@ -317,10 +325,16 @@ Tally sweep_typed(const SweepConfig& c, const MapInfo& entry, AtomicFile& points
         sl.rows.clear();
         sl.orows.clear();
         sl.tally = Tally{};
-        State fin = state[uj];
-        one_orbit(c, map, v, j, state[uj], fin, sl.rows, sl.orows, sl.tally);
-        state[uj] = fin;
+        try {  // no exception may leave the parallel region
+          State fin = state[uj];
+          one_orbit(c, map, v, j, state[uj], fin, sl.rows, sl.orows, sl.tally);
+          state[uj] = fin;
+        } catch (...) {
+          errors[uj] = std::current_exception();
+        }
       }
+      for (const auto& err : errors)  // the lowest initial condition's, whatever the thread count
+        if (err) std::rethrow_exception(err);
       for (const Slot& sl : slots) {  // in IC order, so the first failure is the first in grid order
         points.write(sl.rows);
         if (orbits) orbits->write(sl.orows);

@@ -9,6 +9,8 @@
 #include <string_view>
 
 #include <numbers>
+#include <optional>
+#include <utility>
 
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/status.hpp"
@@ -62,8 +64,8 @@ double brent_root(const std::function<double(double)>& g, double a, double b, do
 /// Brent's method on that extension to `time_tolerance`, so g = 0 holds at the image to
 /// round-off (≈ 1e-15·|x|). Starting on the section does not count as a crossing.
 /// No crossing within `max_time`: the image is NaN (Status::non_finite).
-/// M. Hénon's alternative (Physica D 5, 412, 1982) changes the independent variable; the
-/// interpolant route used here needs no extra integration. See also: StroboscopicMap.
+/// With `SectionOptions::henon`, M. Hénon's trick (Physica D 5, 412, 1982) locates the crossing
+/// instead, falling back to Brent where it does not apply (see henon_step). See also: StroboscopicMap.
 template <vector_field F>
 class PoincareMap {
  public:
@@ -108,20 +110,26 @@ class PoincareMap {
         }
         const int dir = gi > 0.0 && g_prev <= 0.0 ? 1 : (gi < 0.0 && g_prev >= 0.0 ? -1 : 0);
         if (dir != 0 && wanted(dir)) {
-          if (options_.henon) return henon_step(s.state_at(t_prev), t_prev, g_prev, t0, dir);
-          const auto gt = [&](double t) { return g(s.state_at(t)); };
-          // Relative to the bracket (a fraction of one step), so the residual |g| at the
-          // image is ≈ |dg/dt|·time_tolerance·step, far below the integrator's own error.
-          const double tol = options_.time_tolerance * (ti - t_prev);
-          const double tr = detail::brent_root(gt, t_prev, ti, g_prev, gi, tol);
-          if (tr > options_.max_time) {
+          // Hénon's trick when asked and applicable (see henon_step), else Brent on the
+          // continuous extension: τ_r and the state there.
+          std::optional<std::pair<double, State>> hit;
+          if (options_.henon) hit = henon_step(s.state_at(t_prev), t_prev, g_prev, t0, dir);
+          if (!hit) {
+            const auto gt = [&](double t) { return g(s.state_at(t)); };
+            // Relative to the bracket (a fraction of one step), so the residual |g| at the
+            // image is ≈ |dg/dt|·time_tolerance·step, far below the integrator's own error.
+            const double tol = options_.time_tolerance * (ti - t_prev);
+            const double tr = detail::brent_root(gt, t_prev, ti, g_prev, gi, tol);
+            hit.emplace(tr, s.state_at(tr));
+          }
+          if (hit->first > options_.max_time) {
             c.timed_out = true;
             c.status = Status::non_finite;
             c.state = State::Constant(std::numeric_limits<double>::quiet_NaN());
             return c;
           }
-          c.state = s.state_at(tr);
-          c.time = t0 + tr;
+          c.state = hit->second;
+          c.time = t0 + hit->first;
           c.direction = dir;
           c.status = c.state.allFinite() ? Status::ok : Status::non_finite;
           return c;
@@ -148,35 +156,43 @@ class PoincareMap {
   const SectionOptions& options() const { return options_; }
 
  private:
-  /// M. Hénon, Physica D 5, 412 (1982): from (x_a, τ_a) just before the section, with
+  /// M. Hénon, Physica D 5, 412 (1982): from (x_a, τ_a) at the bracket's start, with
   /// u = n·x − c = g_a there, integrate dx/du = f/(n·f), dτ/du = 1/(n·f) from u = g_a to 0
   /// (adaptive, same method and tolerances). Every Runge–Kutta stage keeps the linear
   /// invariant n·x − u, so the image lies on the plane to round-off by construction, and the
-  /// last piece of the orbit is integrated from the flow itself, not interpolated.
-  Crossing henon_step(const State& xa, double tau_a, double ga, double t0, int dir) const {
+  /// last piece is integrated from the flow (x_a itself is on the continuous extension when
+  /// τ_a is an interior sample). u is a coordinate only while n·f keeps the crossing's sign:
+  /// if it does not at x_a (the orbit first moves away and turns back inside the bracket),
+  /// if n·f vanishes or changes sign on the way, or if the integration fails, this returns
+  /// nothing and the caller uses Brent's method on the same bracket.
+  std::optional<std::pair<double, State>> henon_step(const State& xa, double tau_a, double ga, double t0,
+                                                     int dir) const {
     constexpr int d = State::RowsAtCompileTime;
     const detail::Shifted<F> shifted{flow_, t0};
+    State fa;
+    shifted(xa, fa, tau_a);
+    if (!(dir * normal_.dot(fa) > 0.0)) return std::nullopt;
     Eigen::VectorXd y(d + 1);
     y.template head<d>() = xa;
     y(d) = tau_a;
-    bool degenerate = false;
+    bool turned = false;
     const auto sys = [&](const Eigen::VectorXd& z, Eigen::VectorXd& dz, double /*u*/) {
       const State x = z.template head<d>();
       State fx;
       shifted(x, fx, z(d));
       const double nf = normal_.dot(fx);
-      if (!(std::abs(nf) > 0.0)) degenerate = true;  // tangent to the plane: u is no coordinate
+      if (!(dir * nf > 0.0)) turned = true;  // tangent or reversed: u is no longer a coordinate
       dz.resize(d + 1);
       dz.template head<d>() = fx / nf;
       dz(d) = 1.0 / nf;
     };
-    detail::integrate_dynamic(sys, y, ga, 0.0, options_.integrator);
-    Crossing c;
-    c.state = y.template head<d>();
-    c.time = t0 + y(d);
-    c.direction = dir;
-    c.status = !degenerate && y.allFinite() && y(d) >= tau_a ? Status::ok : Status::non_finite;
-    return c;
+    try {
+      detail::integrate_dynamic(sys, y, ga, 0.0, options_.integrator);
+    } catch (const std::exception&) {  // odeint's step-size failure near a tangency
+      return std::nullopt;
+    }
+    if (turned || !y.allFinite() || !(y(d) >= tau_a)) return std::nullopt;
+    return std::make_pair(y(d), State(y.template head<d>()));
   }
   bool wanted(int dir) const {
     return options_.direction == Direction::both || (dir > 0) == (options_.direction == Direction::positive);
