@@ -4,11 +4,11 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
-#include <type_traits>
 
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/gnuplot.hpp"
 #include "tapdyn/core/number.hpp"
+#include "common.hpp"
 
 namespace tapdyn::pipeline {
 
@@ -93,11 +93,7 @@ void write_dimension_table(const analysis::CorrelationDimensionResult& r,
                            const std::vector<std::string>& used, Provenance prov, AtomicFile& out) {
   prov.add("columns", join(used));
   prov.add("n_points", static_cast<long long>(n_points));
-  auto opt = o;
-  visit_fields(opt, [&](std::string_view name, auto& v, const char*) {
-    if constexpr (std::is_same_v<std::decay_t<decltype(v)>, double>) prov.add(std::string(name), v);
-    else prov.add(std::string(name), static_cast<long long>(v));
-  });
+  detail::describe_options("", o, prov);
   prov.add("status", std::string(to_string(r.status)));
   if (r.status == Status::ok) {
     prov.add("D2", r.dimension);
