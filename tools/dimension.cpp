@@ -91,6 +91,9 @@ cli::Subcommand add_dimension(CLI::App& app) {
               used = e.variables;
               prov.add("system", e.name);
               for (const auto& a : flows::parameters(flow)) prov.add(a.name, a.value);
+              std::string ic_text;
+              for (double v : ic) ic_text += (ic_text.empty() ? "" : ",") + format_double(v);
+              prov.add("ic", ic_text);
               flows::describe(req, e, prov);
             } else {
               if (!f->section.plane.empty() || f->section.strobe_opt->count() > 0 || f->section.henon)

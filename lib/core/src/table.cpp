@@ -190,9 +190,11 @@ void check_writable(const std::string& path, std::string_view what) {
 
 void check_output_directory(const std::string& dir) {
   namespace fs = std::filesystem;
-  fs::path probe = fs::absolute(fs::path(dir));
-  while (!fs::exists(probe) && probe.has_parent_path() && probe != probe.parent_path()) probe = probe.parent_path();
-  if (!fs::is_directory(probe)) throw IoError("output directory '" + dir + "': '" + probe.string() + "' is not a directory");
+  std::error_code ec;  // the non-throwing overloads: a permission error becomes the IoError below
+  fs::path probe = fs::absolute(fs::path(dir), ec);
+  if (ec) throw IoError("output directory '" + dir + "': " + ec.message());
+  while (!fs::exists(probe, ec) && probe.has_parent_path() && probe != probe.parent_path()) probe = probe.parent_path();
+  if (!fs::is_directory(probe, ec)) throw IoError("output directory '" + dir + "': '" + probe.string() + "' is not a directory");
   check_writable((probe / ".tapdyn-probe").string(), "output directory");
 }
 
