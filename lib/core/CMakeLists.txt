@@ -8,7 +8,8 @@ add_library(tapdyn_core
   src/table.cpp
   src/progress.cpp
   src/gnuplot.cpp
-  src/cli.cpp)
+  src/cli.cpp
+  src/placement.cpp)
 add_library(tapdyn::core ALIAS tapdyn_core)
 target_compile_features(tapdyn_core PUBLIC cxx_std_20)
 target_include_directories(tapdyn_core PUBLIC

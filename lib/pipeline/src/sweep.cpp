@@ -15,6 +15,7 @@
 
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/number.hpp"
+#include "tapdyn/core/placement.hpp"
 #include "tapdyn/maps/catalogue.hpp"
 #include "common.hpp"
 
@@ -159,6 +160,7 @@ void ordered_parallel(long long begin, long long end, int nt, Compute&& compute,
   std::exception_ptr error;                      // written under `writer`
   std::atomic<long long> error_at{LLONG_MAX};    // lowest position whose compute threw
   std::atomic<bool> failed{false};
+  const CpuPlacement placement = CpuPlacement::for_team(nt);  // one CPU per thread, if they fill the machine
   const auto drain = [&](long long w0, long long w1) {  // caller holds `writer` (or runs alone)
     while (next < w1 && !failed.load(std::memory_order_relaxed)) {
       Slot& sl = slots[static_cast<std::size_t>(next - w0)];
@@ -182,7 +184,10 @@ void ordered_parallel(long long begin, long long end, int nt, Compute&& compute,
       sl.tally = Tally{};
       sl.done.store(false, std::memory_order_relaxed);
     }
-#pragma omp parallel for schedule(dynamic, 1) num_threads(nt)
+#pragma omp parallel num_threads(nt)
+    {
+    const CpuPin pin(placement, omp_get_thread_num());
+#pragma omp for schedule(dynamic, 1)
     for (long long k = w0; k < w1; ++k) {
       Slot& sl = slots[static_cast<std::size_t>(k - w0)];
       if (k < error_at.load()) {
@@ -203,6 +208,7 @@ void ordered_parallel(long long begin, long long end, int nt, Compute&& compute,
         drain(w0, w1);
         omp_unset_lock(&writer);
       }
+    }
     }
     drain(w0, w1);  // whatever was finished while the writer was busy
   }
