@@ -20,6 +20,7 @@ constexpr double pi = std::numbers::pi;
 BsrParams fig4_params(long long cells_per_radius) {
   BsrParams p;
   p.restitution = 0.98;
+  p.dissipation_velocity = 1.0;  // the v_D at which this file's limits were measured
   p.floor.motion = tapdyn::dem::FloorMotion::single_tap;
   p.floor.amplitude = 0.2;
   p.floor.duration = 0.05;

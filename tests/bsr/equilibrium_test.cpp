@@ -14,6 +14,7 @@ namespace {
 BsrParams static_column(long long cells_per_radius) {
   BsrParams p;
   p.restitution = 0.98;
+  p.dissipation_velocity = 1.0;  // the v_D at which this file's limits were measured
   p.height = 3.0;
   p.cells_per_radius = cells_per_radius;
   p.m0 = hydrostatic_m0(p, 10);

@@ -27,7 +27,7 @@ struct BsrParams {
   double k1 = 1e8;              ///< Walton–Braun loading stiffness K1 (dyn/cm)
   double restitution = 0.9;     ///< e in (0, 1]; separating pairs interact with weight e² (docs/bsr.md)
   double gravity = 981.0;       ///< g (cm/s²)
-  double dissipation_velocity = 1.0;  ///< v_D (cm/s): σ(w) of eq. (8) smoothed to tanh(w/v_D); 0: the sign function
+  double dissipation_velocity = 0.1;  ///< v_D (cm/s): σ(w) of eq. (8) smoothed to tanh(w/v_D); 0: the sign function (docs/bsr.md)
   double m0 = 1.0;              ///< dimensionless fitting factor: kernel prefactor K1/(m m0)
   bool interaction = true;      ///< false: the kernel is off (free fall tests)
   double drag = 0.0;            ///< γ (1/s) of an added drag −γ u (floor frame); 0 except for relax_column (docs/bsr.md)

@@ -16,7 +16,7 @@ struct CaseOptions {
   long long cells_per_radius = 5;      ///< r/h
   double courant = 0.5;                ///< Courant number of the step
   double height = 0.0;                 ///< grid top (cm); 0: N d + 2 cm
-  double dissipation_velocity = 0.1;   ///< v_D (cm/s); 0.1: bulk sloshing damped (docs/bsr.md; BsrParams keeps 1)
+  double dissipation_velocity = 0.1;   ///< v_D (cm/s); 0.1, as BsrParams: bulk sloshing damped (docs/bsr.md)
   bool relax = true;                   ///< start from the relaxed static equilibrium (relax_column), not from ρ0 (H)
 };
 /// Calls v(name, ref, help) for every field.
