@@ -10,13 +10,14 @@ bash scripts/build.sh release >/dev/null
 tapdyn=build/release/tools/tapdyn
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
+export LC_ALL=C  # EPOCHREALTIME uses the locale's decimal point
 median() { sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 time_it() {
   for _ in 1 2 3 4 5; do
     local t0 t1
-    t0=$(date +%s.%N)
+    t0=$EPOCHREALTIME  # bash >= 5; $(date) would add a fork+exec (~6 ms here) to each reading
     "$@" >/dev/null 2>"$tmp/err" || true
-    t1=$(date +%s.%N)
+    t1=$EPOCHREALTIME
     printf "%.4f\n" "$(echo "$t1 - $t0" | bc -l)"
   done | median
 }

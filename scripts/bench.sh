@@ -45,12 +45,20 @@ trap 'rm -rf "$tmp"' EXIT
 
 sweep_args=(sweep --system com-map --param "gamma=$from:$to:$count" --transient "$transient" --record "$record")
 
-# Wall time of one command in seconds (stdout and stderr go to files in $tmp).
+# Wall time of one command in seconds (stdout and stderr go to files in $tmp), read from bash's
+# $EPOCHREALTIME: `$(date +%s.%N)` forks and execs a process for each reading, which added ~6 ms
+# to every measurement on the test VM (/bin/true: 9.2-10.1 ms by date, 3.2-3.7 ms by
+# EPOCHREALTIME) and so biased the ratio towards 1 and the speed-up downwards.
+export LC_ALL=C  # EPOCHREALTIME uses the locale's decimal point
+if [ -z "${EPOCHREALTIME:-}" ]; then
+  echo "bench: needs bash >= 5 (EPOCHREALTIME)" >&2
+  exit 2
+fi
 wall() {
   local t0 t1
-  t0=$(date +%s.%N)
+  t0=$EPOCHREALTIME
   "$@" >"$tmp/last.out" 2>"$tmp/last.err" || { cat "$tmp/last.err" >&2; echo "bench: '$*' failed" >&2; exit 1; }
-  t1=$(date +%s.%N)
+  t1=$EPOCHREALTIME
   awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.4f\n", b - a }'
 }
 
