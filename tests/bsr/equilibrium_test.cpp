@@ -133,3 +133,29 @@ TEST_CASE("A binary encounter under the pair law has restitution e (Walton-Braun
     CHECK(std::abs(et - e) < 1e-3);
   }
 }
+
+TEST_CASE("relax_column reports whether the profile has stopped changing", "[physics]") {
+  const BsrParams p = static_column(4);
+  const BsrState start = initial_state(p, 10);
+  // The default 1 s: converged by the profile-change criterion (RelaxOptions: 1e-3 of max ρ per
+  // 0.05 s). Measured (GCC 12): 3e-10 at cpr 4 (a steady profile, though a thin top layer keeps
+  // u ≈ 3.3 cm/s, so the residual velocity is no criterion); 1.2e-4 for the Fig. 4 case at cpr 5.
+  const RelaxResult done = relax_column(p, start, RelaxOptions{});
+  CAPTURE(done.profile_change, done.residual_velocity);
+  CHECK(done.status == tapdyn::Status::ok);
+  CHECK(done.profile_change <= RelaxOptions{}.tolerance);
+  // 0.1 s is still inside the transient: measured change 0.084 over [0.05, 0.1] s, 84 × the
+  // tolerance; the limit 10 × leaves room for other compilers.
+  RelaxOptions shortened;
+  shortened.duration = 0.1;
+  const RelaxResult early = relax_column(p, start, shortened);
+  CAPTURE(early.profile_change);
+  CHECK(early.status == tapdyn::Status::not_converged);
+  CHECK(early.profile_change > 10.0 * shortened.tolerance);
+  // A shorter run than one interval compares with the start.
+  shortened.duration = 0.01;
+  CHECK(relax_column(p, start, shortened).profile_change > 0.0);
+  // Bad settings are refused, naming the field.
+  shortened.check_interval = 0.0;
+  REQUIRE_THROWS_WITH(relax_column(p, start, shortened), Catch::Matchers::Contains("RelaxOptions::check_interval"));
+}

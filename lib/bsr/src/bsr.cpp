@@ -335,6 +335,9 @@ RelaxResult relax_column(const BsrParams& p0, const BsrState& start, const Relax
   if (!(o.duration > 0.0 && std::isfinite(o.duration))) bad("RelaxOptions::duration", o.duration, "must be > 0");
   if (!(o.drag >= 0.0 && std::isfinite(o.drag))) bad("RelaxOptions::drag", o.drag, "must be >= 0");
   if (!(o.courant > 0.0 && o.courant <= max_courant)) bad("RelaxOptions::courant", o.courant, "must be in (0, 1]");
+  if (!(o.check_interval > 0.0 && std::isfinite(o.check_interval)))
+    bad("RelaxOptions::check_interval", o.check_interval, "must be > 0");
+  if (!(o.tolerance >= 0.0)) bad("RelaxOptions::tolerance", o.tolerance, "must be >= 0");
   if (static_cast<long long>(start.rho.size()) != p.n_cells())
     throw InvalidArgument("relax_column: state has " + std::to_string(start.rho.size()) + " cells; params need " +
                           std::to_string(p.n_cells()));
@@ -362,9 +365,27 @@ RelaxResult relax_column(const BsrParams& p0, const BsrState& start, const Relax
       if (s.rho[i] >= p.edge_fraction * rmax) v = std::max(v, std::abs(s.u[i]));
     return v;
   };
+  // Profile change over whole check intervals (the last one is reported).
+  std::vector<double> snapshot = s.rho;
+  double snapshot_t = 0.0;
+  bool have_change = false;
+  auto change_since_snapshot = [&s, &snapshot]() {
+    double dm = 0.0, rm = 0.0;
+    for (std::size_t i = 0; i < s.rho.size(); ++i) {
+      dm = std::max(dm, std::abs(s.rho[i] - snapshot[i]));
+      rm = std::max(rm, s.rho[i]);
+    }
+    return rm > 0.0 ? dm / rm : 0.0;
+  };
   while (s.t < o.duration) {
     advance(s, p, std::min(max_time_step(s, p, o.courant), o.duration - s.t + 1e-300));
     ++r.steps;
+    if (s.t - snapshot_t >= o.check_interval) {
+      r.profile_change = change_since_snapshot();
+      have_change = true;
+      snapshot = s.rho;
+      snapshot_t = s.t;
+    }
     for (std::size_t i = 0; i < s.rho.size(); ++i)
       if (!std::isfinite(s.rho[i]) || !std::isfinite(s.u[i])) {
         r.status = Status::non_finite;
@@ -374,7 +395,8 @@ RelaxResult relax_column(const BsrParams& p0, const BsrState& start, const Relax
         return r;
       }
   }
-  r.status = Status::ok;
+  if (!have_change) r.profile_change = change_since_snapshot();  // duration < check_interval: since the start
+  r.status = r.profile_change <= o.tolerance ? Status::ok : Status::not_converged;
   r.time = s.t;
   r.residual_velocity = umax();
   for (std::size_t i = 0; i < s.rho.size(); ++i) r.kinetic_energy += 0.5 * p.mass() * s.rho[i] * s.u[i] * s.u[i] * p.cell();

@@ -62,6 +62,7 @@ void describe(const dem::DemCase& c, const CaseSetup& s, const RunResult& r, Pro
     p.add("bsr.relax_status", std::string(to_string(s.relaxation.status)));
     p.add("bsr.relax_time", s.relaxation.time);
     p.add("bsr.relax_residual_velocity", s.relaxation.residual_velocity);
+    p.add("bsr.relax_profile_change", s.relaxation.profile_change);
   }
   p.add("status", std::string(to_string(r.status)));
   p.add("message", r.message);
@@ -150,6 +151,10 @@ std::string summary(const CaseSetup& s, const RunResult& r) {
        ", min density " + format_double(r.min_density) + " /cm\n";
   if (!r.mass.empty())
     t += "  mass " + format_double(r.mass.front()) + " -> " + format_double(r.mass.back()) + "\n";
+  if (s.relaxation.status != Status::not_run)
+    t += "  relaxed start: " + std::string(to_string(s.relaxation.status)) + " (profile change " +
+         format_double(s.relaxation.profile_change) + " of max rho over the last " + format_double(RelaxOptions{}.check_interval) + " s after " +
+         format_double(s.relaxation.time) + " s)\n";
   return t;
 }
 
