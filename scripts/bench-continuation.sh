@@ -11,6 +11,10 @@ tapdyn=build/release/tools/tapdyn
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 export LC_ALL=C  # EPOCHREALTIME uses the locale's decimal point
+if [ -z "${EPOCHREALTIME:-}" ]; then
+  echo "bench-continuation: needs bash >= 5 (EPOCHREALTIME)" >&2
+  exit 2
+fi
 median() { sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 time_it() {
   for _ in 1 2 3 4 5; do

@@ -138,13 +138,13 @@ TEST_CASE("relax_column reports whether the profile has stopped changing", "[phy
   const BsrParams p = static_column(4);
   const BsrState start = initial_state(p, 10);
   // The default 1 s: converged by the profile-change criterion (RelaxOptions: 1e-3 of max ρ per
-  // 0.05 s). Measured (GCC 12): 3e-10 at cpr 4 (a steady profile, though a thin top layer keeps
-  // u ≈ 3.3 cm/s, so the residual velocity is no criterion); 1.2e-4 for the Fig. 4 case at cpr 5.
+  // 0.05 s). Measured (GCC 12): 1e-10 at cpr 4 (a steady profile, though a thin top layer keeps
+  // u ≈ 3.3 cm/s, so the residual velocity is no criterion); 1.9e-4 for the Fig. 4 case at cpr 5.
   const RelaxResult done = relax_column(p, start, RelaxOptions{});
   CAPTURE(done.profile_change, done.residual_velocity);
   CHECK(done.status == tapdyn::Status::ok);
   CHECK(done.profile_change <= RelaxOptions{}.tolerance);
-  // 0.1 s is still inside the transient: measured change 0.084 over [0.05, 0.1] s, 84 × the
+  // 0.1 s is still inside the transient: measured change 0.023 over [0.05, 0.1] s, 23 × the
   // tolerance; the limit 10 × leaves room for other compilers.
   RelaxOptions shortened;
   shortened.duration = 0.1;

@@ -365,26 +365,18 @@ RelaxResult relax_column(const BsrParams& p0, const BsrState& start, const Relax
       if (s.rho[i] >= p.edge_fraction * rmax) v = std::max(v, std::abs(s.u[i]));
     return v;
   };
-  // Profile change over whole check intervals (the last one is reported).
+  // Profile change over the last check interval: a snapshot on the first step at or after
+  // duration − check_interval (the start if the run is shorter), compared with the end state.
   std::vector<double> snapshot = s.rho;
   double snapshot_t = 0.0;
-  bool have_change = false;
-  auto change_since_snapshot = [&s, &snapshot]() {
-    double dm = 0.0, rm = 0.0;
-    for (std::size_t i = 0; i < s.rho.size(); ++i) {
-      dm = std::max(dm, std::abs(s.rho[i] - snapshot[i]));
-      rm = std::max(rm, s.rho[i]);
-    }
-    return rm > 0.0 ? dm / rm : 0.0;
-  };
+  bool snapped = !(o.duration > o.check_interval);
   while (s.t < o.duration) {
     advance(s, p, std::min(max_time_step(s, p, o.courant), o.duration - s.t + 1e-300));
     ++r.steps;
-    if (s.t - snapshot_t >= o.check_interval) {
-      r.profile_change = change_since_snapshot();
-      have_change = true;
+    if (!snapped && s.t >= o.duration - o.check_interval) {
       snapshot = s.rho;
       snapshot_t = s.t;
+      snapped = true;
     }
     for (std::size_t i = 0; i < s.rho.size(); ++i)
       if (!std::isfinite(s.rho[i]) || !std::isfinite(s.u[i])) {
@@ -395,7 +387,15 @@ RelaxResult relax_column(const BsrParams& p0, const BsrState& start, const Relax
         return r;
       }
   }
-  if (!have_change) r.profile_change = change_since_snapshot();  // duration < check_interval: since the start
+  {
+    double dm = 0.0, rm = 0.0;
+    for (std::size_t i = 0; i < s.rho.size(); ++i) {
+      dm = std::max(dm, std::abs(s.rho[i] - snapshot[i]));
+      rm = std::max(rm, s.rho[i]);
+    }
+    r.profile_change = rm > 0.0 ? dm / rm : 0.0;
+    r.profile_interval = s.t - snapshot_t;
+  }
   r.status = r.profile_change <= o.tolerance ? Status::ok : Status::not_converged;
   r.time = s.t;
   r.residual_velocity = umax();

@@ -63,6 +63,7 @@ void describe(const dem::DemCase& c, const CaseSetup& s, const RunResult& r, Pro
     p.add("bsr.relax_time", s.relaxation.time);
     p.add("bsr.relax_residual_velocity", s.relaxation.residual_velocity);
     p.add("bsr.relax_profile_change", s.relaxation.profile_change);
+    p.add("bsr.relax_profile_interval", s.relaxation.profile_interval);
   }
   p.add("status", std::string(to_string(r.status)));
   p.add("message", r.message);
@@ -153,7 +154,7 @@ std::string summary(const CaseSetup& s, const RunResult& r) {
     t += "  mass " + format_double(r.mass.front()) + " -> " + format_double(r.mass.back()) + "\n";
   if (s.relaxation.status != Status::not_run)
     t += "  relaxed start: " + std::string(to_string(s.relaxation.status)) + " (profile change " +
-         format_double(s.relaxation.profile_change) + " of max rho over the last " + format_double(RelaxOptions{}.check_interval) + " s after " +
+         format_double(s.relaxation.profile_change) + " of max rho over the last " + format_double(s.relaxation.profile_interval) + " s of " +
          format_double(s.relaxation.time) + " s)\n";
   return t;
 }

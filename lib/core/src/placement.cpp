@@ -22,15 +22,20 @@ bool env_set(const char* name) {
 }  // namespace
 
 CpuPlacement CpuPlacement::for_team(int threads) {
-  if (threads < 2 || env_set("OMP_PROC_BIND") || env_set("OMP_PLACES")) return {};
+  // The user's own OpenMP placement (standard, libgomp's and LLVM's variables) takes precedence.
+  if (threads < 2 || env_set("OMP_PROC_BIND") || env_set("OMP_PLACES") || env_set("GOMP_CPU_AFFINITY") ||
+      env_set("KMP_AFFINITY"))
+    return {};
   if (const char* v = std::getenv("TAPDYN_PIN"); v != nullptr && std::string_view(v) == "0") return {};
   cpu_set_t allowed;
   CPU_ZERO(&allowed);
   if (sched_getaffinity(0, sizeof allowed, &allowed) != 0) return {};
   if (CPU_COUNT(&allowed) != threads) return {};  // fewer threads than CPUs: leave them free
   std::vector<int> cpus;
+  // The caller keeps the CPU it is on now (read once: a master that migrates between regions is
+  // moved back to it). If sched_getcpu fails, thread 0 simply gets the lowest allowed CPU.
   const int here = sched_getcpu();
-  if (here >= 0 && CPU_ISSET(here, &allowed)) cpus.push_back(here);  // the caller stays put
+  if (here >= 0 && CPU_ISSET(here, &allowed)) cpus.push_back(here);
   for (int c = 0; c < CPU_SETSIZE; ++c)
     if (CPU_ISSET(c, &allowed) && c != here) cpus.push_back(c);
   return CpuPlacement(std::move(cpus));

@@ -79,10 +79,11 @@ struct RelaxOptions {
   double drag = 0.0;      ///< γ (1/s); 0: 2 ω1 = π √(g H)/H, ω1 the fundamental of the hydrostatic column of height H
   double duration = 1.0;  ///< relaxation time (s): the slowest (overdamped) mode decays like exp(−ω1² t/γ), ~17 e-folds for Fig. 4
   double courant = 0.5;
-  /// Convergence check: the profile change max|ρ(t) − ρ(t − check_interval)| / max ρ over the last
-  /// whole interval must be <= tolerance at the end, else the status is not_converged. The run is
-  /// not shortened. Fig. 4 column (cpr 5): 7e-2 after 0.05 s, 3e-4 by 0.3 s, then 1e-4–5e-4 (the
-  /// O(h) motion of the free-top edge layer never stops); so 1e-3.
+  /// Convergence check: the profile change max|ρ(T) − ρ(T − check_interval)| / max ρ over the last
+  /// interval of the run (T = duration; the whole run if shorter) must be <= tolerance, else the
+  /// status is not_converged. The run is not shortened. Fig. 4 column (cpr 5), change per 0.05 s:
+  /// 7e-2 in the first, 3e-4 by 0.3 s, then 1e-4–5e-4 (the O(h) motion of the free-top edge
+  /// layer never stops); so 1e-3.
   double check_interval = 0.05;  ///< s
   double tolerance = 1e-3;
 };
@@ -91,6 +92,7 @@ struct RelaxResult {
   BsrState state;                   ///< t = 0, u = −ẏ0(0⁺) (at rest in the lab), the start's markers
   Status status = Status::not_run;  ///< ok; not_converged (profile still changing); non_finite if it blew up
   double profile_change = 0.0;      ///< max|Δρ|/max ρ over the last check interval (RelaxOptions)
+  double profile_interval = 0.0;    ///< the interval actually compared (s): check_interval, or the whole run if shorter
   double time = 0.0;                ///< relaxation time used (s)
   double drag = 0.0;                ///< γ used (1/s)
   double residual_velocity = 0.0;   ///< max|u| over cells with ρ >= edge_fraction × max ρ at the end (cm/s)

@@ -10,8 +10,10 @@
 /// the duration of a parallel region, the calling thread keeping the CPU it is on; `CpuPin`
 /// applies it to one thread and restores that thread's previous affinity when it goes out of
 /// scope. With fewer threads than CPUs nothing is pinned (other jobs may want the rest), nor
-/// when the user has chosen a placement for OpenMP (OMP_PROC_BIND or OMP_PLACES set) or set
-/// TAPDYN_PIN=0. Off Linux, a placement is always empty.
+/// when the user has chosen a placement for OpenMP (OMP_PROC_BIND, OMP_PLACES, GOMP_CPU_AFFINITY
+/// or KMP_AFFINITY set) or set TAPDYN_PIN=0. Off Linux, a placement is always empty.
+#include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace tapdyn {
