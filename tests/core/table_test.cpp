@@ -74,19 +74,14 @@ TEST_CASE("AtomicFile replaces an existing file whole and leaves no temporary", 
   fs::remove_all(d);
 }
 
-TEST_CASE("table header round-trips through read_table_text", "[unit]") {
+TEST_CASE("a table written by write_table round-trips through read_table_text", "[unit]") {
   const fs::path d = temp_dir();
   const std::string path = (d / "t.dat").string();
   Provenance p{"sweep", "tapdyn sweep --system henon", {}, {}};
   p.add("system", std::string("henon"));
   p.add("a", 1.4);
   p.note("status codes: 0 ok");
-  {
-    AtomicFile f(path);
-    f.write(table_header(p, {"a", "x", "y"}));
-    f.write("1.4 0.5 -0.25\n");
-    f.commit();
-  }
+  write_table(path, p, {"a", "x", "y"}, "1.4 0.5 -0.25\n");
   const TableText t = read_table_text(path);
   CHECK(t.columns == std::vector<std::string>{"a", "x", "y"});
   CHECK(t.header.at(1) == "command: tapdyn sweep --system henon");

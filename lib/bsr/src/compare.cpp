@@ -228,13 +228,6 @@ Comparison compare(const dem::DemCase& c, const CaseOptions& o_in, const FitOpti
 }
 
 namespace {
-void write_table(const std::string& path, const Provenance& p, const std::vector<std::string>& cols,
-                 const std::string& body) {
-  AtomicFile f(path);
-  f.write(table_header(p, cols));
-  f.write(body);
-  f.commit();
-}
 void row(std::string& b, std::initializer_list<double> v) {
   bool first = true;
   for (double x : v) {

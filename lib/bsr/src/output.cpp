@@ -72,16 +72,6 @@ void describe(const dem::DemCase& c, const CaseSetup& s, const RunResult& r, Pro
   p.note("SSP-RK3: C.-W. Shu and S. Osher, J. Comput. Phys. 77, 439 (1988)");
 }
 
-namespace {
-void write_table(const std::string& path, const Provenance& p, const std::vector<std::string>& cols,
-                 const std::string& body) {
-  AtomicFile f(path);
-  f.write(table_header(p, cols));
-  f.write(body);
-  f.commit();
-}
-}  // namespace
-
 std::vector<std::string> write_outputs(const CaseSetup& s, const RunResult& r, const Provenance& base,
                                        const std::string& dir) {
   std::vector<std::string> out;

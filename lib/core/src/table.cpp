@@ -206,6 +206,14 @@ std::string table_header(const Provenance& p, const std::vector<std::string>& co
   return s;
 }
 
+void write_table(const std::string& path, const Provenance& p, const std::vector<std::string>& columns,
+                 const std::string& body) {
+  AtomicFile f(path);
+  f.write(table_header(p, columns));
+  f.write(body);
+  f.commit();
+}
+
 TableText read_table_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw IoError("cannot read '" + path + "': " + std::strerror(errno));

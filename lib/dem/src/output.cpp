@@ -23,13 +23,6 @@ void row(std::string& out, std::initializer_list<double> values) {
   out += '\n';
 }
 
-void write_table(const std::string& path, const Provenance& p, const std::vector<std::string>& columns,
-                 const std::string& body) {
-  AtomicFile f(path);
-  f.write(table_header(p, columns));
-  f.write(body);
-  f.commit();
-}
 }  // namespace
 
 void describe(const DemCase& c, const RunResult& r, Provenance& p) {

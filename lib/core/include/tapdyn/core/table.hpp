@@ -71,6 +71,9 @@ void check_output_directory(const std::string& dir);
 
 /// Header of a data file: provenance block, then "# " + column names.
 std::string table_header(const Provenance& p, const std::vector<std::string>& columns);
+/// Writes table_header(p, columns) and `body` (whole lines) to `path` through an AtomicFile.
+void write_table(const std::string& path, const Provenance& p, const std::vector<std::string>& columns,
+                 const std::string& body);
 
 /// A parsed data file: header lines (without "# "), column names, and the data lines.
 struct TableText {
