@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 
+#include "bsr_flags.hpp"
 #include "subcommands.hpp"
 #include "tapdyn/bsr/output.hpp"
 #include "tapdyn/core/error.hpp"
@@ -11,26 +12,12 @@
 namespace tapdyn::tools {
 
 cli::Subcommand add_bsr(CLI::App& app) {
-  struct Flags {
-    std::string case_file;
-    std::vector<std::string> sets;
-    std::string dir;
-    bsr::CaseOptions options;
-  };
-  auto f = std::make_shared<Flags>();
+  auto f = std::make_shared<BsrCaseFlags>();
   auto* sub = app.add_subcommand("bsr", "BSR integro-PDE of a tapped column (central differences, SSP-RK3)");
   sub->footer("Example: tapdyn bsr --case data/cases/fig4.toml -o out/bsr4\n"
               "Writes markers.dat, energy.dat, fields.dat into DIR (docs/bsr.md). Exit 1 on a numerical\n"
               "failure (the records up to it are written).");
-  sub->add_option("--case", f->case_file, "case file (TOML, as for tapdyn dem); default: the built-in Fig. 6 case")
-      ->type_name("FILE");
-  sub->add_option("--set", f->sets, "KEY=VALUE: override a case key (repeatable)")->type_name("KEY=VALUE");
-  sub->add_option("-o,--output", f->dir, "output directory (created if missing)")->required()->type_name("DIR");
-  sub->add_option("--m0", f->options.m0, "kernel factor m0; 0: hydrostatic value");
-  sub->add_option("--cells-per-radius", f->options.cells_per_radius, "grid cells per sphere radius");
-  sub->add_option("--courant", f->options.courant, "Courant number, <= 1");
-  sub->add_option("--height", f->options.height, "grid top (cm); 0: N d + 2 cm");
-  sub->add_option("--dissipation-velocity", f->options.dissipation_velocity, "v_D (cm/s) of the smoothed switch (default 0.1)");
+  add_bsr_case_flags(*sub, *f);
   return {sub, [f]() {
             dem::DemCase c = f->case_file.empty() ? dem::DemCase{} : dem::load_case(f->case_file);
             for (const auto& s : f->sets) dem::apply_setting(c, s);

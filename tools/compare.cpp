@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 
+#include "bsr_flags.hpp"
 #include "subcommands.hpp"
 #include "tapdyn/bsr/compare.hpp"
 #include "tapdyn/core/error.hpp"
@@ -12,12 +13,8 @@
 namespace tapdyn::tools {
 
 cli::Subcommand add_compare(CLI::App& app) {
-  struct Flags {
-    std::string case_file;
-    std::vector<std::string> sets;
-    std::string dir;
+  struct Flags : BsrCaseFlags {
     bool plot = false;
-    bsr::CaseOptions options;
     bsr::FitOptions fit;
   };
   auto f = std::make_shared<Flags>();
@@ -28,19 +25,11 @@ cli::Subcommand add_compare(CLI::App& app) {
               "--plot adds compare_trajectories.png and compare_ke.png (docs/bsr.md). Exit 1 if the BSR run\n"
               "fails numerically (the records up to the failure are written), or if the DEM run does (nothing\n"
               "written).");
-  sub->add_option("--case", f->case_file, "case file (TOML, as for tapdyn dem); default: the built-in Fig. 6 case")
-      ->type_name("FILE");
-  sub->add_option("--set", f->sets, "KEY=VALUE: override a case key (repeatable)")->type_name("KEY=VALUE");
-  sub->add_option("-o,--output", f->dir, "output directory (created if missing)")->required()->type_name("DIR");
+  add_bsr_case_flags(*sub, *f);
   sub->add_flag("--plot", f->plot, "also draw compare_trajectories.png and compare_ke.png (gnuplot, pngcairo)");
   sub->add_flag("--fit-m0", f->fit.enabled, "fit m0 (Brent on ln m0, GSL) to minimise the RMS trajectory misfit");
   sub->add_option("--fit-low", f->fit.low, "fit bracket: lower factor of the starting m0 (default 0.25)");
   sub->add_option("--fit-high", f->fit.high, "fit bracket: upper factor of the starting m0 (default 4)");
-  sub->add_option("--m0", f->options.m0, "kernel factor m0 (dimensionless; the fit's start); 0: hydrostatic value");
-  sub->add_option("--cells-per-radius", f->options.cells_per_radius, "grid cells per sphere radius (default 5)");
-  sub->add_option("--courant", f->options.courant, "Courant number, in (0, 1] (default 0.5)");
-  sub->add_option("--height", f->options.height, "grid top (cm); 0: N d + 2 cm");
-  sub->add_option("--dissipation-velocity", f->options.dissipation_velocity, "v_D (cm/s) of the smoothed switch (default 0.1)");
   return {sub, [f]() {
             dem::DemCase c = f->case_file.empty() ? dem::DemCase{} : dem::load_case(f->case_file);
             for (const auto& s : f->sets) dem::apply_setting(c, s);

@@ -45,6 +45,8 @@ TEST_CASE("tapdyn compare and tapdyn bsr: bad input is one line, exit 2, nothing
       {" --courant 0", "courant = 0"},
       {" --set initial_gap=0.01", "initial_gap"},
       {" --m0 -1", "m0 = -1"},
+      {" --height nan", "height = nan"},  // was silently replaced by the default
+      {" --height -1", "height = -1"},
   };
   for (const char* sub : {"compare", "bsr"}) {
     for (const auto& c : cases) {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "tapdyn/bsr/output.hpp"
 
+#include <cmath>
+
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/number.hpp"
 
@@ -22,6 +24,8 @@ CaseSetup build(const dem::DemCase& c, const CaseOptions& o) {
   p.floor = d.params.floor;
   p.cells_per_radius = o.cells_per_radius;
   p.dissipation_velocity = o.dissipation_velocity;
+  if (!(o.height >= 0.0 && std::isfinite(o.height)))
+    throw InvalidArgument("height = " + format_double(o.height) + "; must be a finite value >= 0 (0: N d + 2 cm)");
   p.height = o.height > 0.0 ? o.height : static_cast<double>(c.n_spheres) * c.diameter + 2.0;
   p.m0 = o.m0 > 0.0 ? o.m0 : hydrostatic_m0(p, c.n_spheres);
   if (o.m0 < 0.0) throw InvalidArgument("m0 = " + format_double(o.m0) + "; must be >= 0 (0: hydrostatic)");

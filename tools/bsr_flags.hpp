@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// The flags that `tapdyn bsr` and `tapdyn compare` share: the case, its overrides, the output
+/// directory and the continuum solver's CaseOptions (docs/cli.md, docs/bsr.md).
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "tapdyn/bsr/output.hpp"
+
+namespace tapdyn::tools {
+
+struct BsrCaseFlags {
+  std::string case_file;
+  std::vector<std::string> sets;
+  std::string dir;
+  bsr::CaseOptions options;
+};
+
+inline void add_bsr_case_flags(CLI::App& sub, BsrCaseFlags& f) {
+  sub.add_option("--case", f.case_file, "case file (TOML, as for tapdyn dem); default: the built-in Fig. 6 case")
+      ->type_name("FILE");
+  sub.add_option("--set", f.sets, "KEY=VALUE: override a case key (repeatable)")->type_name("KEY=VALUE");
+  sub.add_option("-o,--output", f.dir, "output directory (created if missing)")->required()->type_name("DIR");
+  sub.add_option("--m0", f.options.m0, "kernel factor m0 (dimensionless; compare --fit-m0: the fit's start); 0: the hydrostatic value");
+  sub.add_option("--cells-per-radius", f.options.cells_per_radius, "grid cells per sphere radius (default 5)");
+  sub.add_option("--courant", f.options.courant, "Courant number, in (0, 1] (default 0.5)");
+  sub.add_option("--height", f.options.height, "grid top (cm); 0: N d + 2 cm");
+  sub.add_option("--dissipation-velocity", f.options.dissipation_velocity,
+                 "v_D (cm/s) of the smoothed switch (default 0.1)");
+}
+
+}  // namespace tapdyn::tools
