@@ -1,10 +1,12 @@
 # SPDX-License-Identifier: MIT
-# Modules form a DAG: core <- maps, analysis (concepts only) <- pipeline; core <- dem.
+# Modules form a DAG (docs/design.md): core <- maps, flows, dem, bsr, hamiltonian;
+# analysis sees only core's concepts; app (the application layer: run by name, write, plot)
+# may use all of them and nothing depends on it but tools/.
 add_subdirectory(core)
 add_subdirectory(maps)
+add_subdirectory(flows)
 add_subdirectory(analysis)
-add_subdirectory(pipeline)
 add_subdirectory(dem)
 add_subdirectory(hamiltonian)
 add_subdirectory(bsr)
-add_subdirectory(flows)
+add_subdirectory(app)

@@ -34,7 +34,7 @@ endfunction()
 
 tapdyn_add_tests(core
   SOURCES core/number_test.cpp core/spec_test.cpp core/table_test.cpp core/wrap_test.cpp
-          core/placement_test.cpp
+          core/placement_test.cpp core/floor_test.cpp
   LIBS tapdyn::core)
 tapdyn_add_tests(maps
   SOURCES maps/conformance_test.cpp maps/catalogue_test.cpp maps/com_map_test.cpp
@@ -56,9 +56,9 @@ target_compile_definitions(tapdyn_flows_peer_tests PRIVATE TAPDYN_SOURCE_DIR="${
   TAPDYN_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 catch_discover_tests(tapdyn_flows_peer_tests TEST_SPEC "[peer]" TEST_PREFIX "flows.peer."
   PROPERTIES LABELS peer SKIP_REGULAR_EXPRESSION "SKIPPED:")
-tapdyn_add_tests(pipeline
-  SOURCES pipeline/sweep_test.cpp pipeline/scan2d_test.cpp pipeline/merge_test.cpp
-  LIBS tapdyn::pipeline)
+tapdyn_add_tests(app
+  SOURCES app/sweep_test.cpp app/scan2d_test.cpp app/merge_test.cpp
+  LIBS tapdyn::app)
 tapdyn_add_tests(tools
   SOURCES tools/cli_test.cpp tools/golden_test.cpp tools/hamiltonian_cli_test.cpp tools/bsr_cli_test.cpp
           tools/flows_cli_test.cpp
@@ -68,7 +68,7 @@ target_compile_definitions(tapdyn_tools_tests PRIVATE
   TAPDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(tapdyn_tools_tests tapdyn)
 tapdyn_add_tests(dem
-  SOURCES dem/floor_test.cpp dem/contact_test.cpp dem/column_test.cpp dem/case_test.cpp dem/cli_test.cpp
+  SOURCES dem/contact_test.cpp dem/column_test.cpp dem/case_test.cpp dem/cli_test.cpp
   LIBS tapdyn::dem tapdyn::core)
 target_compile_definitions(tapdyn_dem_tests PRIVATE
   TAPDYN_EXE="$<TARGET_FILE:tapdyn>"

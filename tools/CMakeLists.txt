@@ -16,5 +16,5 @@ add_executable(tapdyn
   invariants.cpp
   poincare.cpp
   dimension.cpp)
-target_link_libraries(tapdyn PRIVATE tapdyn::pipeline tapdyn::dem tapdyn::bsr tapdyn::hamiltonian tapdyn::flows GSL::gsl tapdyn::warnings)
+target_link_libraries(tapdyn PRIVATE tapdyn::app tapdyn::dem tapdyn::bsr tapdyn::hamiltonian tapdyn::flows GSL::gsl tapdyn::warnings)
 install(TARGETS tapdyn RUNTIME DESTINATION bin)

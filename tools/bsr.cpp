@@ -40,4 +40,6 @@ cli::Subcommand add_bsr(CLI::App& app) {
           }};
 }
 
+const Registration register_bsr{"bsr", 100, add_bsr};
+
 }  // namespace tapdyn::tools

@@ -58,4 +58,6 @@ cli::Subcommand add_compare(CLI::App& app) {
           }};
 }
 
+const Registration register_compare{"compare", 110, add_compare};
+
 }  // namespace tapdyn::tools

@@ -8,14 +8,14 @@
 
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/maps/catalogue.hpp"
-#include "tapdyn/pipeline/continuation.hpp"
+#include "tapdyn/app/continuation.hpp"
 
 namespace tapdyn::tools {
 
 cli::Subcommand add_continue(CLI::App& app) {
   struct Flags {
     cli::SystemFlags sys;
-    pipeline::ContinueConfig config;
+    app::ContinueConfig config;
     std::string param, direction = "up", plot_var;
     double start = std::nan("");
   };
@@ -38,7 +38,7 @@ cli::Subcommand add_continue(CLI::App& app) {
   sub->add_option("--plot-var", f->plot_var, "variable drawn by --plot (default: the system's usual one)");
   cli::add_output_flags(*sub, f->sys, "branch file");
   return {sub, [f]() {
-            pipeline::ContinueConfig& c = f->config;
+            app::ContinueConfig& c = f->config;
             c.system = f->sys.system;
             c.sets = f->sys.assignments();
             const auto ics = f->sys.initial_conditions();
@@ -57,7 +57,7 @@ cli::Subcommand add_continue(CLI::App& app) {
             else throw InvalidArgument("--direction '" + f->direction + "'; allowed: up, down, both");
             c.both_directions = f->direction == "both";
             c.start = std::isnan(f->start) ? (c.options.direction > 0 ? c.from : c.to) : f->start;
-            pipeline::validate(c);
+            app::validate(c);
             int var = -1;
             if (!f->plot_var.empty()) {
               const auto& vars = maps::find_map(c.system).variables;
@@ -67,13 +67,13 @@ cli::Subcommand add_continue(CLI::App& app) {
             }
             cli::check_outputs(f->sys);
             AtomicFile out(f->sys.output);
-            const auto run = pipeline::run_continuation(c);
-            pipeline::write_branches(c, run, Provenance{"continue", cli::command_line(), {}, {}}, out);
+            const auto run = app::run_continuation(c);
+            app::write_branches(c, run, Provenance{"continue", cli::command_line(), {}, {}}, out);
             out.commit();
-            std::cerr << pipeline::continuation_report(c, run);
+            std::cerr << app::continuation_report(c, run);
             if (f->sys.output != "-") cli::inform("continue", "wrote " + f->sys.output);
             if (!f->sys.plot.empty()) {
-              pipeline::plot_branches(c, f->sys.output, f->sys.plot, var);
+              app::plot_branches(c, f->sys.output, f->sys.plot, var);
               cli::inform("continue", "wrote " + f->sys.plot);
             }
             bool failed = false;
@@ -81,5 +81,7 @@ cli::Subcommand add_continue(CLI::App& app) {
             return failed ? cli::exit_failure : cli::exit_ok;
           }};
 }
+
+const Registration register_continue{"continue", 80, add_continue};
 
 }  // namespace tapdyn::tools

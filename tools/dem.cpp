@@ -56,4 +56,6 @@ cli::Subcommand add_dem(CLI::App& app) {
           }};
 }
 
+const Registration register_dem{"dem", 90, add_dem};
+
 }  // namespace tapdyn::tools

@@ -9,8 +9,8 @@
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/table.hpp"
 #include "tapdyn/maps/catalogue.hpp"
-#include "tapdyn/pipeline/dimension.hpp"
-#include "tapdyn/pipeline/runs.hpp"
+#include "tapdyn/app/dimension.hpp"
+#include "tapdyn/app/runs.hpp"
 
 namespace tapdyn::tools {
 
@@ -68,7 +68,7 @@ cli::Subcommand add_dimension(CLI::App& app) {
             };
             if (!f->input.empty()) {
               if (!f->sys.sets.empty() || !f->sys.ics.empty()) throw InvalidArgument("--set and --ic need --system, not --input");
-              pts = pipeline::read_points(f->input, f->columns, used);
+              pts = app::read_points(f->input, f->columns, used);
               open_outputs();
               prov.add("input", f->input);
             } else if (flows::is_flow(f->sys.system)) {
@@ -80,16 +80,14 @@ cli::Subcommand add_dimension(CLI::App& app) {
               auto ics = f->sys.initial_conditions();
               if (ics.size() > 1) throw InvalidArgument("--ic: give one initial condition");
               const std::vector<double> ic = ics.empty() ? e.default_ic : ics.front();
-              if (static_cast<int>(ic.size()) != flows::dimension(flow))
-                throw InvalidArgument("--ic has " + std::to_string(ic.size()) + " values; " + e.name + " needs " +
-                                      std::to_string(flows::dimension(flow)));
+              e.check_ic(ic, "--ic");
               open_outputs();
               const auto run = flows::run_section(flow, Eigen::Map<const Eigen::VectorXd>(ic.data(), static_cast<Eigen::Index>(ic.size())), req);
               source_status = run.status;
               source_message = run.message;
               for (const auto& c : run.points) pts.push_back(c.state);
               used = e.variables;
-              prov.add("system", e.name);
+              add_system_line(e, prov);
               for (const auto& a : flows::parameters(flow)) prov.add(a.name, a.value);
               std::string ic_text;
               for (double v : ic) ic_text += (ic_text.empty() ? "" : ",") + format_double(v);
@@ -98,20 +96,20 @@ cli::Subcommand add_dimension(CLI::App& app) {
             } else {
               if (!f->section.plane.empty() || f->section.strobe_opt->count() > 0 || f->section.henon)
                 throw InvalidArgument("--plane, --strobe and --henon apply to flows; " + f->sys.system + " is a map");
-              const pipeline::RunSpec spec{f->sys.system, f->sys.assignments(), f->sys.initial_conditions()};
-              pipeline::validate(spec);
+              const app::RunSpec spec{f->sys.system, f->sys.assignments(), f->sys.initial_conditions()};
+              app::validate(spec);
               if (spec.ics.size() > 1) throw InvalidArgument("--ic: give one initial condition");
               analysis::OrbitOptions oo;
               oo.transient = f->transient;
               oo.record = f->points;
               oo.max_period = 1;
               open_outputs();
-              auto runs = pipeline::orbit_runs(spec, oo);
+              auto runs = app::orbit_runs(spec, oo);
               source_status = runs.front().status;
               source_message = runs.front().message;
               pts = std::move(runs.front().points);
               used = maps::find_map(spec.system).variables;
-              pipeline::describe(spec, prov);
+              app::describe(spec, prov);
               prov.add("transient", f->transient);
               prov.add("points", f->points);
             }
@@ -120,20 +118,22 @@ cli::Subcommand add_dimension(CLI::App& app) {
               if (pts.size() < 2) return cli::exit_failure;  // nothing committed: the temporary is removed
             }
             const auto r = analysis::correlation_dimension(pts, f->opt);
-            pipeline::write_dimension_table(r, f->opt, pts.size(), used, prov, *out);
+            app::write_dimension_table(r, f->opt, pts.size(), used, prov, *out);
             out->commit();
             if (r.status != Status::ok) {
               cli::inform("dimension", std::string(to_string(r.status)) + ": " + r.message);
               return cli::exit_failure;
             }
-            std::cout << pipeline::dimension_report(r, f->opt, pts.size(), used);
+            std::cout << app::dimension_report(r, f->opt, pts.size(), used);
             if (f->sys.output != "-") cli::inform("dimension", "wrote " + f->sys.output);
             if (!f->sys.plot.empty()) {
-              pipeline::plot_correlation_sum(f->sys.output, f->sys.plot, f->input.empty() ? f->sys.system : f->input, r);
+              app::plot_correlation_sum(f->sys.output, f->sys.plot, f->input.empty() ? f->sys.system : f->input, r);
               cli::inform("dimension", "wrote " + f->sys.plot);
             }
             return source_status == Status::ok ? cli::exit_ok : cli::exit_failure;
           }};
 }
+
+const Registration register_dimension{"dimension", 150, add_dimension};
 
 }  // namespace tapdyn::tools

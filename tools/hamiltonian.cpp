@@ -37,4 +37,6 @@ cli::Subcommand add_hamiltonian(CLI::App& app) {
           }};
 }
 
+const Registration register_hamiltonian{"hamiltonian", 120, add_hamiltonian};
+
 }  // namespace tapdyn::tools

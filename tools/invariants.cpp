@@ -50,4 +50,6 @@ cli::Subcommand add_invariants(CLI::App& app) {
           }};
 }
 
+const Registration register_invariants{"invariants", 130, add_invariants};
+
 }  // namespace tapdyn::tools

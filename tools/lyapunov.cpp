@@ -10,9 +10,9 @@
 #include "subcommands.hpp"
 #include "tapdyn/analysis/lyapunov.hpp"
 #include "tapdyn/core/error.hpp"
-#include "tapdyn/pipeline/flow_runs.hpp"
-#include "tapdyn/pipeline/plots.hpp"
-#include "tapdyn/pipeline/runs.hpp"
+#include "tapdyn/app/flow_runs.hpp"
+#include "tapdyn/app/plots.hpp"
+#include "tapdyn/app/runs.hpp"
 
 namespace tapdyn::tools {
 
@@ -39,10 +39,7 @@ int run_flow_lyapunov(Flags& f, CLI::App& sub) {
   flows::validate(o, flows::dimension(flow));
   auto ics = f.sys.initial_conditions();
   if (ics.empty()) ics.push_back(e.default_ic);
-  for (const auto& ic : ics)
-    if (static_cast<int>(ic.size()) != flows::dimension(flow))
-      throw InvalidArgument("--ic has " + std::to_string(ic.size()) + " values; " + e.name + " needs " +
-                            std::to_string(flows::dimension(flow)));
+  for (const auto& ic : ics) e.check_ic(ic, "--ic");
   cli::check_outputs(f.sys, {}, false);
   if (!f.sys.plot.empty()) throw InvalidArgument("--plot is not available for flows yet; use -o FILE");
   std::unique_ptr<AtomicFile> out;
@@ -50,11 +47,11 @@ int run_flow_lyapunov(Flags& f, CLI::App& sub) {
   std::vector<flows::FlowLyapunovResult> results;
   for (const auto& ic : ics)
     results.push_back(flows::lyapunov(flow, Eigen::Map<const Eigen::VectorXd>(ic.data(), static_cast<Eigen::Index>(ic.size())), o));
-  std::cout << pipeline::flow_lyapunov_report(flow, ics, o, results);
+  std::cout << app::flow_lyapunov_report(flow, ics, o, results);
   bool failed = false;
   for (const auto& r : results) failed = failed || r.status != Status::ok;
   if (out) {
-    pipeline::write_flow_lyapunov_table(flow, ics, o, results, Provenance{"lyapunov", cli::command_line(), {}, {}}, *out);
+    app::write_flow_lyapunov_table(flow, ics, o, results, Provenance{"lyapunov", cli::command_line(), {}, {}}, *out);
     out->commit();
     cli::inform("lyapunov", "wrote " + f.sys.output);
   }
@@ -93,18 +90,18 @@ cli::Subcommand add_lyapunov(CLI::App& app) {
                 throw InvalidArgument(std::string(flag) + " applies to flows; " + f->sys.system + " is a map");
             if (time_opt->count() > 0 || interval_opt->count() > 0)
               throw InvalidArgument("--time and --interval apply to flows; " + f->sys.system + " is a map (use --iterations)");
-            const pipeline::RunSpec spec{f->sys.system, f->sys.assignments(), f->sys.initial_conditions()};
-            pipeline::validate(spec);
+            const app::RunSpec spec{f->sys.system, f->sys.assignments(), f->sys.initial_conditions()};
+            app::validate(spec);
             cli::check_outputs(f->sys, {}, false);  // the picture comes from the run, not from -o
             const bool to_file = f->sys.output != "-";
             std::unique_ptr<AtomicFile> out;
             if (to_file) out = std::make_unique<AtomicFile>(f->sys.output);
-            const auto results = pipeline::lyapunov_runs(spec, f->opt);
-            std::cout << pipeline::lyapunov_report(spec, f->opt, results);
+            const auto results = app::lyapunov_runs(spec, f->opt);
+            std::cout << app::lyapunov_report(spec, f->opt, results);
             bool failed = false;
             for (const auto& r : results) failed = failed || r.status != Status::ok;
             if (out) {
-              pipeline::write_lyapunov_table(spec, f->opt, results, Provenance{"lyapunov", cli::command_line(), {}, {}}, *out);
+              app::write_lyapunov_table(spec, f->opt, results, Provenance{"lyapunov", cli::command_line(), {}, {}}, *out);
               out->commit();
               cli::inform("lyapunov", "wrote " + f->sys.output);
             }
@@ -112,10 +109,10 @@ cli::Subcommand add_lyapunov(CLI::App& app) {
               const std::string tmp = f->sys.plot + ".convergence.tmp";
               {
                 AtomicFile conv(tmp);
-                pipeline::write_lyapunov_convergence(results.front(), f->opt, conv);
+                app::write_lyapunov_convergence(results.front(), f->opt, conv);
                 conv.commit();
               }
-              pipeline::plot_lyapunov_convergence(tmp, f->sys.plot, spec.system + ": convergence of the Lyapunov exponents",
+              app::plot_lyapunov_convergence(tmp, f->sys.plot, spec.system + ": convergence of the Lyapunov exponents",
                                                   static_cast<int>(results.front().exponents.size()));
               std::remove(tmp.c_str());
               cli::inform("lyapunov", "wrote " + f->sys.plot);
@@ -123,5 +120,7 @@ cli::Subcommand add_lyapunov(CLI::App& app) {
             return failed ? cli::exit_failure : cli::exit_ok;
           }};
 }
+
+const Registration register_lyapunov{"lyapunov", 40, add_lyapunov};
 
 }  // namespace tapdyn::tools

@@ -1,32 +1,38 @@
 // SPDX-License-Identifier: MIT
-// tapdyn: one executable, git-style subcommands.
+// tapdyn: one executable, git-style subcommands (each registered in its own tools/<name>.cpp).
 #include <gsl/gsl_errno.h>
 
-#include <iterator>
+#include <algorithm>
+#include <iostream>
+#include <string>
 #include <string_view>
+#include <vector>
 
 #include "subcommands.hpp"
+#include "tapdyn/core/system.hpp"
 #include "tapdyn/core/version.hpp"
 
+namespace tapdyn::tools {
+
 namespace {
-struct Entry {
-  std::string_view name;
-  tapdyn::cli::Subcommand (*add)(CLI::App&);
-};
-// In the order of `tapdyn --help`.
-constexpr Entry subcommands[] = {
-    {"systems", tapdyn::tools::add_systems},         {"orbit", tapdyn::tools::add_orbit},
-    {"sweep", tapdyn::tools::add_sweep},             {"lyapunov", tapdyn::tools::add_lyapunov},
-    {"scan2d", tapdyn::tools::add_scan2d},           {"merge", tapdyn::tools::add_merge},
-    {"periodic", tapdyn::tools::add_periodic},       {"continue", tapdyn::tools::add_continue},
-    {"dem", tapdyn::tools::add_dem},                 {"bsr", tapdyn::tools::add_bsr},
-    {"compare", tapdyn::tools::add_compare},         {"hamiltonian", tapdyn::tools::add_hamiltonian},
-    {"invariants", tapdyn::tools::add_invariants},   {"poincare", tapdyn::tools::add_poincare},
-    {"dimension", tapdyn::tools::add_dimension},
-};
+std::vector<SubcommandEntry>& registry() {
+  static std::vector<SubcommandEntry> r;
+  return r;
+}
 }  // namespace
 
+Registration::Registration(std::string_view name, int order, AddSubcommand add) {
+  auto& r = registry();
+  r.push_back({name, order, add});
+  std::stable_sort(r.begin(), r.end(), [](const SubcommandEntry& a, const SubcommandEntry& b) { return a.order < b.order; });
+}
+
+std::span<const SubcommandEntry> registered_subcommands() { return registry(); }
+
+}  // namespace tapdyn::tools
+
 int main(int argc, char** argv) {
+  using tapdyn::tools::SubcommandEntry;
   gsl_set_error_handler_off();  // GSL's default handler aborts; library code checks return codes.
   CLI::App app{"tapdyn: dynamical analysis of multibody (granular) flows.\n"
                "Reduced maps of a tapped granular column, orbit diagrams and Lyapunov spectra.\n"
@@ -34,19 +40,34 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("tapdyn ") + tapdyn::version + " (git " + tapdyn::git_hash + ")");
   app.require_subcommand(1);
   app.fallthrough(false);
+  const auto entries = tapdyn::tools::registered_subcommands();
   // When the first argument names a subcommand, only that one's options are built: building
   // all of them is 40 % of a short run's instructions (docs/performance.md). Anything else
   // (--help, --version, a typo) gets the full set, so help and errors are unchanged.
   const std::string_view first = argc > 1 ? std::string_view(argv[1]) : std::string_view();
-  const Entry* chosen = nullptr;
-  for (const Entry& e : subcommands)
+  const SubcommandEntry* chosen = nullptr;
+  for (const SubcommandEntry& e : entries)
     if (e.name == first) chosen = &e;
+  if (chosen == nullptr && !first.empty() && first.front() != '-') {
+    // An unknown word where a subcommand belongs: name it and the nearest subcommand.
+    std::vector<std::string> names;
+    std::string known;
+    for (const SubcommandEntry& e : entries) {
+      names.emplace_back(e.name);
+      known += (known.empty() ? "" : ", ") + std::string(e.name);
+    }
+    const std::string near = tapdyn::nearest_name(first, names);
+    std::cerr << "tapdyn: error: unknown subcommand '" << first << "'"
+              << (near.empty() ? "" : " (did you mean '" + near + "'?)") << "; known: " << known
+              << " (see 'tapdyn --help')\n";
+    return tapdyn::cli::exit_usage;
+  }
   std::vector<tapdyn::cli::Subcommand> subs;
   if (chosen != nullptr) {
     subs.push_back(chosen->add(app));
   } else {
-    subs.reserve(std::size(subcommands));
-    for (const Entry& e : subcommands) subs.push_back(e.add(app));
+    subs.reserve(entries.size());
+    for (const SubcommandEntry& e : entries) subs.push_back(e.add(app));
   }
   return tapdyn::cli::run_main(app, subs, argc, argv);
 }

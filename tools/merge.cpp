@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "subcommands.hpp"
-#include "tapdyn/pipeline/sweep.hpp"
+#include "tapdyn/app/sweep.hpp"
 
 namespace tapdyn::tools {
 
@@ -20,11 +20,13 @@ cli::Subcommand add_merge(CLI::App& app) {
   return {sub, [f]() {
             check_writable(f->output, "output file");
             AtomicFile out(f->output);
-            pipeline::merge_shards(f->inputs, out);
+            app::merge_shards(f->inputs, out);
             out.commit();
             if (f->output != "-") cli::inform("merge", "wrote " + f->output);
             return cli::exit_ok;
           }};
 }
+
+const Registration register_merge{"merge", 60, add_merge};
 
 }  // namespace tapdyn::tools

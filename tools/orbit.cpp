@@ -4,8 +4,8 @@
 
 #include "subcommands.hpp"
 #include "tapdyn/maps/catalogue.hpp"
-#include "tapdyn/pipeline/plots.hpp"
-#include "tapdyn/pipeline/runs.hpp"
+#include "tapdyn/app/plots.hpp"
+#include "tapdyn/app/runs.hpp"
 
 namespace tapdyn::tools {
 
@@ -22,14 +22,14 @@ cli::Subcommand add_orbit(CLI::App& app) {
   cli::bind_fields(*sub, f->opt);
   cli::add_output_flags(*sub, f->sys, "orbit file");
   return {sub, [f]() {
-            pipeline::RunSpec spec{f->sys.system, f->sys.assignments(), f->sys.initial_conditions()};
-            pipeline::validate(spec);
+            app::RunSpec spec{f->sys.system, f->sys.assignments(), f->sys.initial_conditions()};
+            app::validate(spec);
             analysis::validate(f->opt);
             cli::check_outputs(f->sys);
             const auto& entry = maps::find_map(spec.system);
             AtomicFile out(f->sys.output);
-            const auto runs = pipeline::orbit_runs(spec, f->opt);
-            pipeline::write_orbit_table(spec, f->opt, runs, Provenance{"orbit", cli::command_line(), {}, {}}, out);
+            const auto runs = app::orbit_runs(spec, f->opt);
+            app::write_orbit_table(spec, f->opt, runs, Provenance{"orbit", cli::command_line(), {}, {}}, out);
             bool failed = false;
             for (std::size_t i = 0; i < runs.size(); ++i) {
               if (runs[i].status == Status::ok) continue;
@@ -39,16 +39,18 @@ cli::Subcommand add_orbit(CLI::App& app) {
             out.commit();
             if (f->sys.output != "-") cli::inform("orbit", "wrote " + f->sys.output);
             if (!f->sys.plot.empty() && entry.variables.size() >= 2) {
-              pipeline::plot_phase_portrait(f->sys.output, f->sys.plot, entry.name + " orbit", entry.variables[0],
+              app::plot_phase_portrait(f->sys.output, f->sys.plot, entry.name + " orbit", entry.variables[0],
                                             entry.variables[1], 3, 4, 1);
               cli::inform("orbit", "wrote " + f->sys.plot);
             } else if (!f->sys.plot.empty()) {
-              pipeline::plot_phase_portrait(f->sys.output, f->sys.plot, entry.name + " orbit", "n", entry.variables[0],
+              app::plot_phase_portrait(f->sys.output, f->sys.plot, entry.name + " orbit", "n", entry.variables[0],
                                             2, 3, 1);
               cli::inform("orbit", "wrote " + f->sys.plot);
             }
             return failed ? cli::exit_failure : cli::exit_ok;
           }};
 }
+
+const Registration register_orbit{"orbit", 20, add_orbit};
 
 }  // namespace tapdyn::tools

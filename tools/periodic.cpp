@@ -5,14 +5,14 @@
 
 #include "subcommands.hpp"
 #include "tapdyn/core/error.hpp"
-#include "tapdyn/pipeline/continuation.hpp"
+#include "tapdyn/app/continuation.hpp"
 
 namespace tapdyn::tools {
 
 cli::Subcommand add_periodic(CLI::App& app) {
   struct Flags {
     cli::SystemFlags sys;
-    pipeline::PeriodicConfig config;
+    app::PeriodicConfig config;
     long long seed = 1;
   };
   auto f = std::make_shared<Flags>();
@@ -28,26 +28,28 @@ cli::Subcommand add_periodic(CLI::App& app) {
   cli::bind_option(*sub, "tolerance", f->config.options.tolerance, "Newton tolerance on |F^p(x) - x| (relative)");
   cli::add_output_flags(*sub, f->sys, "orbit table");
   return {sub, [f]() {
-            pipeline::PeriodicConfig& c = f->config;
+            app::PeriodicConfig& c = f->config;
             c.system = f->sys.system;
             c.sets = f->sys.assignments();
             c.ics = f->sys.initial_conditions();
             if (f->seed < 0) throw InvalidArgument("--seed = " + std::to_string(f->seed) + "; must be >= 0");
             c.seed = static_cast<unsigned long long>(f->seed);
-            pipeline::validate(c);
+            app::validate(c);
             if (!f->sys.plot.empty()) throw InvalidArgument("periodic has no --plot; draw the orbit table with gnuplot");
             cli::check_outputs(f->sys);
             std::unique_ptr<AtomicFile> out;
             if (f->sys.output != "-") out = std::make_unique<AtomicFile>(f->sys.output);
-            const auto run = pipeline::find_orbits(c);
-            std::cout << pipeline::orbits_report(c, run);
+            const auto run = app::find_orbits(c);
+            std::cout << app::orbits_report(c, run);
             if (out) {
-              pipeline::write_orbits(c, run, Provenance{"periodic", cli::command_line(), {}, {}}, *out);
+              app::write_orbits(c, run, Provenance{"periodic", cli::command_line(), {}, {}}, *out);
               out->commit();
               cli::inform("periodic", "wrote " + f->sys.output);
             }
             return run.orbits.empty() ? cli::exit_failure : cli::exit_ok;
           }};
 }
+
+const Registration register_periodic{"periodic", 70, add_periodic};
 
 }  // namespace tapdyn::tools

@@ -10,7 +10,7 @@
 #include "tapdyn/core/gnuplot.hpp"
 #include "tapdyn/core/number.hpp"
 #include "tapdyn/core/table.hpp"
-#include "tapdyn/pipeline/plots.hpp"
+#include "tapdyn/app/plots.hpp"
 
 namespace tapdyn::tools {
 
@@ -24,7 +24,7 @@ struct PoincareFlags {
 
 /// Two variables drawn by --plot: given by --axes X,Y, else the first two variables left
 /// after dropping the one with the largest |n_i| (the direction across the plane).
-std::pair<int, int> plot_axes(const std::string& axes, const flows::FlowInfo& e, const flows::SectionRequest& r) {
+std::pair<int, int> plot_axes(const std::string& axes, const SystemInfo& e, const flows::SectionRequest& r) {
   const auto index = [&](const std::string& name) {
     for (std::size_t i = 0; i < e.variables.size(); ++i)
       if (e.variables[i] == name) return static_cast<int>(i);
@@ -74,14 +74,7 @@ cli::Subcommand add_poincare(CLI::App& app) {
             const auto req = f->section.request(flow, f->integ.get());
             std::vector<std::vector<double>> ics = f->sys.initial_conditions();
             if (ics.empty()) ics.push_back(e.default_ic);
-            for (const auto& ic : ics)
-              if (static_cast<int>(ic.size()) != flows::dimension(flow))
-                throw InvalidArgument("--ic has " + std::to_string(ic.size()) + " values; " + e.name + " needs " +
-                                      std::to_string(flows::dimension(flow)) + " (" + [&] {
-                                        std::string s;
-                                        for (const auto& v : e.variables) s += (s.empty() ? "" : ",") + v;
-                                        return s;
-                                      }() + ")");
+            for (const auto& ic : ics) e.check_ic(ic, "--ic");
             const auto [ax, ay] = plot_axes(f->axes, e, req);
             cli::check_outputs(f->sys);
             AtomicFile out(f->sys.output);
@@ -90,7 +83,7 @@ cli::Subcommand add_poincare(CLI::App& app) {
             for (const auto& ic : ics) runs.push_back(flows::run_section(flow, Eigen::Map<const Eigen::VectorXd>(ic.data(), static_cast<Eigen::Index>(ic.size())), req));
 
             Provenance prov{"poincare", cli::command_line(), {}, {}};
-            prov.add("system", e.name);
+            add_system_line(e, prov);
             for (const auto& a : flows::parameters(flow)) prov.add(a.name, a.value);
             flows::describe(req, e, prov);
             bool all_ok = true;
@@ -111,12 +104,14 @@ cli::Subcommand add_poincare(CLI::App& app) {
             if (!f->sys.plot.empty() && total == 0) cli::inform("poincare", "no crossings: no picture drawn");
             if (!f->sys.plot.empty() && total > 0) {
               const std::string title = e.name + (req.plane ? " section " + f->section.plane : " stroboscopic section");
-              pipeline::plot_section_cloud(f->sys.output, f->sys.plot, title, e.variables[static_cast<std::size_t>(ax)],
+              app::plot_section_cloud(f->sys.output, f->sys.plot, title, e.variables[static_cast<std::size_t>(ax)],
                                            e.variables[static_cast<std::size_t>(ay)], ax + 3, ay + 3, runs.size());
               cli::inform("poincare", "wrote " + f->sys.plot);
             }
             return all_ok ? cli::exit_ok : cli::exit_failure;
           }};
 }
+
+const Registration register_poincare{"poincare", 140, add_poincare};
 
 }  // namespace tapdyn::tools

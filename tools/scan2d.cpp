@@ -5,15 +5,15 @@
 #include "subcommands.hpp"
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/maps/catalogue.hpp"
-#include "tapdyn/pipeline/plots.hpp"
-#include "tapdyn/pipeline/sweep.hpp"
+#include "tapdyn/app/plots.hpp"
+#include "tapdyn/app/sweep.hpp"
 
 namespace tapdyn::tools {
 
 cli::Subcommand add_scan2d(CLI::App& app) {
   struct Flags {
     cli::SystemFlags sys;
-    pipeline::ScanConfig config;
+    app::ScanConfig config;
     std::string param, param2, shard = "1/1", status;
   };
   auto f = std::make_shared<Flags>();
@@ -31,7 +31,7 @@ cli::Subcommand add_scan2d(CLI::App& app) {
   cli::add_output_flags(*sub, f->sys, "scan file");
   cli::add_thread_flag(*sub, f->sys);
   return {sub, [f]() {
-            pipeline::ScanConfig& c = f->config;
+            app::ScanConfig& c = f->config;
             c.system = f->sys.system;
             c.sets = f->sys.assignments();
             const auto ics = f->sys.initial_conditions();
@@ -41,12 +41,12 @@ cli::Subcommand add_scan2d(CLI::App& app) {
             c.param2 = parse_param_range(f->param2, "--param2");
             c.shard = parse_shard(f->shard, "--shard");
             c.threads = f->sys.threads;
-            pipeline::validate(c);
+            app::validate(c);
             cli::check_outputs(f->sys, {f->status});
             AtomicFile out(f->sys.output);
             std::unique_ptr<AtomicFile> status;
             if (!f->status.empty()) status = std::make_unique<AtomicFile>(f->status);
-            const auto summary = pipeline::run_scan2d(c, Provenance{"scan2d", cli::command_line(), {}, {}}, out, status.get());
+            const auto summary = app::run_scan2d(c, Provenance{"scan2d", cli::command_line(), {}, {}}, out, status.get());
             out.commit();
             if (status) status->commit();
             cli::inform("scan2d", std::to_string(summary.orbits) + " cells: " + std::to_string(summary.ok) + " ok, " +
@@ -54,12 +54,14 @@ cli::Subcommand add_scan2d(CLI::App& app) {
                                       std::to_string(summary.non_finite) + " non-finite");
             if (f->sys.output != "-") cli::inform("scan2d", "wrote " + f->sys.output);
             if (!f->sys.plot.empty()) {
-              pipeline::plot_scan2d(f->sys.output, f->sys.plot, maps::find_map(c.system).name + " scan", c.param,
+              app::plot_scan2d(f->sys.output, f->sys.plot, maps::find_map(c.system).name + " scan", c.param,
                                     c.param2);
               cli::inform("scan2d", "wrote " + f->sys.plot);
             }
             return cli::exit_ok;
           }};
 }
+
+const Registration register_scan2d{"scan2d", 50, add_scan2d};
 
 }  // namespace tapdyn::tools

@@ -6,23 +6,23 @@
 #include "subcommands.hpp"
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/maps/catalogue.hpp"
-#include "tapdyn/pipeline/flow_sweep.hpp"
-#include "tapdyn/pipeline/plots.hpp"
-#include "tapdyn/pipeline/sweep.hpp"
+#include "tapdyn/app/flow_sweep.hpp"
+#include "tapdyn/app/plots.hpp"
+#include "tapdyn/app/sweep.hpp"
 
 namespace tapdyn::tools {
 
 namespace {
 struct SweepFlags {
   cli::SystemFlags sys;
-  pipeline::SweepConfig config;
+  app::SweepConfig config;
   std::string param, shard = "1/1", orbits, plot_var;
   long long seed = 1;
   IntegratorFlags integ;
   SectionFlags section;
 };
 
-/// `tapdyn sweep` on a flow: section points versus the parameter (lib/pipeline flow_sweep).
+/// `tapdyn sweep` on a flow: section points versus the parameter (lib/app flow_sweep).
 int run_flow(SweepFlags& f, CLI::App& sub) {
   for (const char* flag : {"--record", "--random-ics", "--seed", "--lyapunov", "--lyapunov-iterations",
                            "--lyapunov-transient", "--exponents", "--warm-start", "--descending", "--orbits",
@@ -30,7 +30,7 @@ int run_flow(SweepFlags& f, CLI::App& sub) {
     if (sub.get_option(flag)->count() > 0)
       throw InvalidArgument(std::string(flag) + " applies to map sweeps; " + f.sys.system +
                             " is a flow (use --crossings, --transient, --plane/--strobe, --time)");
-  pipeline::FlowSweepConfig c;
+  app::FlowSweepConfig c;
   c.system = f.sys.system;
   c.sets = f.sys.assignments();
   c.ics = f.sys.initial_conditions();
@@ -46,7 +46,7 @@ int run_flow(SweepFlags& f, CLI::App& sub) {
   const auto flow = flows::make_flow(c.system, at_from);
   f.section.transient = sub.get_option("--transient")->count() > 0 ? f.config.orbit.transient : 100;
   c.section = f.section.request(flow, f.integ.get());
-  pipeline::validate(c);
+  app::validate(c);
   int var = e.variables.size() > 1 ? 1 : 0;
   if (c.section.plane) {
     // Default picture: the first variable not across the plane.
@@ -62,7 +62,7 @@ int run_flow(SweepFlags& f, CLI::App& sub) {
   }
   cli::check_outputs(f.sys);
   AtomicFile out(f.sys.output);
-  const auto summary = pipeline::run_flow_sweep(c, Provenance{"sweep", cli::command_line(), {}, {}}, out);
+  const auto summary = app::run_flow_sweep(c, Provenance{"sweep", cli::command_line(), {}, {}}, out);
   out.commit();
   std::string msg = std::to_string(summary.orbits) + " orbits: " + std::to_string(summary.ok) + " ok, " +
                     std::to_string(summary.short_of_crossings) + " short of crossings, " + std::to_string(summary.failed) +
@@ -71,7 +71,7 @@ int run_flow(SweepFlags& f, CLI::App& sub) {
   cli::inform("sweep", msg);
   if (f.sys.output != "-") cli::inform("sweep", "wrote " + f.sys.output);
   if (!f.sys.plot.empty()) {
-    pipeline::plot_orbit_diagram(f.sys.output, f.sys.plot, e.name + " section points", c.param.name,
+    app::plot_orbit_diagram(f.sys.output, f.sys.plot, e.name + " section points", c.param.name,
                                  e.variables[static_cast<std::size_t>(var)], 6 + var, 0);
     cli::inform("sweep", "wrote " + f.sys.plot);
   }
@@ -116,7 +116,7 @@ cli::Subcommand add_sweep(CLI::App& app) {
                                      "--stepper", "--rtol", "--atol", "--initial-dt", "--max-dt"})
               if (sub->get_option(flag)->count() > 0)
                 throw InvalidArgument(std::string(flag) + " applies to flows; " + f->sys.system + " is a map");
-            pipeline::SweepConfig& c = f->config;
+            app::SweepConfig& c = f->config;
             c.system = f->sys.system;
             c.sets = f->sys.assignments();
             c.ics = f->sys.initial_conditions();
@@ -125,7 +125,7 @@ cli::Subcommand add_sweep(CLI::App& app) {
             c.threads = f->sys.threads;
             if (f->seed < 0) throw InvalidArgument("--seed = " + std::to_string(f->seed) + "; must be >= 0");
             c.seed = static_cast<unsigned long long>(f->seed);
-            pipeline::validate(c);
+            app::validate(c);
             const auto& entry = maps::find_map(c.system);
             int var = entry.plot_variable;
             if (!f->plot_var.empty()) {
@@ -139,7 +139,7 @@ cli::Subcommand add_sweep(CLI::App& app) {
             std::unique_ptr<AtomicFile> orbits;
             if (!f->orbits.empty()) orbits = std::make_unique<AtomicFile>(f->orbits);
             Provenance prov{"sweep", cli::command_line(), {}, {}};
-            const auto summary = pipeline::run_sweep(c, prov, out, orbits.get(), true);
+            const auto summary = app::run_sweep(c, prov, out, orbits.get(), true);
             out.commit();
             if (orbits) orbits->commit();
             std::string msg = std::to_string(summary.orbits) + " orbits: " + std::to_string(summary.ok) + " ok, " +
@@ -150,7 +150,7 @@ cli::Subcommand add_sweep(CLI::App& app) {
             if (!f->sys.output.empty() && f->sys.output != "-") cli::inform("sweep", "wrote " + f->sys.output);
             if (!f->sys.plot.empty()) {
               const int d = static_cast<int>(entry.variables.size());
-              pipeline::plot_orbit_diagram(f->sys.output, f->sys.plot,
+              app::plot_orbit_diagram(f->sys.output, f->sys.plot,
                                            entry.name + " orbit diagram", c.param.name,
                                            entry.variables[static_cast<std::size_t>(var)], 4 + var,
                                            c.lyapunov ? d + 5 : 0);
@@ -159,5 +159,7 @@ cli::Subcommand add_sweep(CLI::App& app) {
             return cli::exit_ok;
           }};
 }
+
+const Registration register_sweep{"sweep", 30, add_sweep};
 
 }  // namespace tapdyn::tools

@@ -6,4 +6,4 @@ add_library(tapdyn_analysis
   src/correlation_dimension.cpp)
 add_library(tapdyn::analysis ALIAS tapdyn_analysis)
 target_include_directories(tapdyn_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(tapdyn_analysis PUBLIC tapdyn::core PRIVATE GSL::gsl CGAL::CGAL tapdyn::warnings)
+target_link_libraries(tapdyn_analysis PUBLIC tapdyn::core PRIVATE CGAL::CGAL tapdyn::warnings)

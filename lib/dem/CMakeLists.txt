@@ -1,6 +1,5 @@
 # SPDX-License-Identifier: MIT
 add_library(tapdyn_dem
-  src/floor.cpp
   src/column.cpp
   src/run.cpp
   src/case.cpp

@@ -9,6 +9,7 @@
 #include "tapdyn/bsr/bsr.hpp"
 #include "tapdyn/core/error.hpp"
 
+using namespace tapdyn;
 using namespace tapdyn::bsr;
 using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;
@@ -21,7 +22,7 @@ BsrParams fig4_params(long long cells_per_radius) {
   BsrParams p;
   p.restitution = 0.98;
   p.dissipation_velocity = 1.0;  // the v_D at which this file's limits were measured
-  p.floor.motion = tapdyn::dem::FloorMotion::single_tap;
+  p.floor.motion = tapdyn::FloorMotion::single_tap;
   p.floor.amplitude = 0.2;
   p.floor.duration = 0.05;
   p.height = 3.0;
@@ -255,7 +256,7 @@ TEST_CASE("The hydrostatic profile balances gravity in the column interior to tr
   std::vector<double> speeds, orders;
   for (long long cpr : {2, 4, 8}) {
     BsrParams p = fig4_params(cpr);
-    p.floor = tapdyn::dem::Floor{};
+    p.floor = tapdyn::Floor{};
     const BsrState s = initial_state(p, 10);
     RunOptions o;
     o.duration = 0.004;

@@ -12,6 +12,7 @@
 #include "tapdyn/bsr/compare.hpp"
 #include "tapdyn/core/error.hpp"
 
+using namespace tapdyn;
 using namespace tapdyn::bsr;
 using Catch::Matchers::Contains;
 

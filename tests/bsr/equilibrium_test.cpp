@@ -6,6 +6,7 @@
 #include "support/catch.hpp"
 #include "tapdyn/bsr/bsr.hpp"
 
+using namespace tapdyn;
 using namespace tapdyn::bsr;
 
 namespace {

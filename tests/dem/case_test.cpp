@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "pipeline/support.hpp"
+#include "support/files.hpp"
 #include "support/catch.hpp"
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/dem/case.hpp"
@@ -11,6 +11,7 @@
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
+using namespace tapdyn;
 using namespace tapdyn::dem;
 using tapdyn::testing::TempDir;
 using Catch::Matchers::Contains;

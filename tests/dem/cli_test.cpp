@@ -2,7 +2,7 @@
 // `tapdyn dem` as a user meets it: help, a small run writing its files, and bad input.
 #include <filesystem>
 
-#include "pipeline/support.hpp"
+#include "support/files.hpp"
 #include "support/catch.hpp"
 #include "tapdyn/core/table.hpp"
 #include "tools/run.hpp"

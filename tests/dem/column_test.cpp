@@ -11,6 +11,7 @@
 #include "support/catch.hpp"
 #include "tapdyn/core/error.hpp"
 
+using namespace tapdyn;
 using namespace tapdyn::dem;
 using tapdyn::Status;
 using tapdyn::testing::column;

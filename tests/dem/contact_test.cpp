@@ -10,6 +10,7 @@
 #include "support/catch.hpp"
 #include "tapdyn/dem/contact.hpp"
 
+using namespace tapdyn;
 using namespace tapdyn::dem;
 using tapdyn::testing::column;
 using tapdyn::testing::contact_dt;

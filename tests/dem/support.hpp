@@ -12,7 +12,7 @@ namespace tapdyn::testing {
 inline constexpr double glass_d = 0.2;
 inline constexpr double glass_rho = 2.5;
 
-inline dem::ColumnParams column(long long n, double k1, double e, double g = 981.0, dem::Floor floor = {}) {
+inline dem::ColumnParams column(long long n, double k1, double e, double g = 981.0, Floor floor = {}) {
   return dem::identical_spheres(n, glass_d, glass_rho, k1, e, g, floor);
 }
 

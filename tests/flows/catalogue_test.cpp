@@ -11,8 +11,11 @@ using namespace tapdyn::flows;
 
 TEST_CASE("flow catalogue: names, defaults, overrides, intervals", "[unit]") {
   REQUIRE(flow_catalogue().size() == std::variant_size_v<AnyFlow>);
-  for (const auto& e : flow_catalogue()) {
+  for (const SystemInfo* ep : flow_catalogue()) {
+    const SystemInfo& e = *ep;
     CAPTURE(e.name);
+    CHECK(e.kind == SystemKind::flow);
+    CHECK(SystemRegistry::instance().lookup(e.name) == ep);
     const AnyFlow f = make_flow(e.name);
     CHECK(info(f).name == e.name);
     CHECK(static_cast<int>(e.variables.size()) == dimension(f));

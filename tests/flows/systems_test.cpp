@@ -3,6 +3,7 @@
 
 #include "support/catch.hpp"
 #include "tapdyn/core/error.hpp"
+#include "tapdyn/flows/catalogue.hpp"
 #include "tapdyn/flows/integrate.hpp"
 #include "tapdyn/flows/poincare.hpp"
 #include "tapdyn/flows/systems.hpp"
@@ -20,8 +21,8 @@ struct NoJacobian {
 };
 }  // namespace
 
-TEMPLATE_TEST_CASE("analytic flow Jacobians match central differences", "[conformance]", Lorenz, Rossler,
-                   Duffing, Pendulum, HenonHeiles) {
+// Every registered flow (the alternatives of AnyFlow): a new flow is tested without editing a list.
+TEMPLATE_LIST_TEST_CASE("analytic flow Jacobians match central differences", "[conformance]", AnyFlow) {
   using State = state_t<TestType>;
   const TestType f{};
   State x = State::LinSpaced(0.3, 1.7);

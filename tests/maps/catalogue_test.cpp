@@ -11,8 +11,11 @@ using namespace tapdyn::maps;
 
 TEST_CASE("every catalogue entry is complete and builds with its defaults", "[unit]") {
   REQUIRE(map_catalogue().size() == std::variant_size_v<AnyMap>);
-  for (const auto& e : map_catalogue()) {
+  for (const SystemInfo* ep : map_catalogue()) {
+    const SystemInfo& e = *ep;
     CAPTURE(e.name);
+    CHECK(e.kind == SystemKind::map);
+    CHECK(SystemRegistry::instance().lookup(e.name) == ep);  // the maps are the registry's entries
     CHECK_FALSE(e.description.empty());
     CHECK_FALSE(e.source.empty());
     CHECK(e.default_ic.size() == e.variables.size());

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// Conformance of every catalogue map: finite deterministic images, analytic Jacobians
-// agreeing with central differences, constant determinants where the catalogue says so.
+// Conformance of every catalogue map (the alternatives of maps::AnyMap, so a new map is
+// tested without editing a list): finite deterministic images, analytic Jacobians agreeing
+// with central differences, constant determinants where the catalogue says so.
 #include <Eigen/LU>
 
 #include "support/catch.hpp"
@@ -13,7 +14,7 @@ using namespace tapdyn;
 // root solve (Brent to 4ε relative) yet catches any wrong sign, index or factor.
 constexpr double jacobian_rtol = 1e-6;
 
-TEMPLATE_TEST_CASE("analytic Jacobian agrees with central differences", "[conformance]", TAPDYN_ALL_MAPS) {
+TEMPLATE_LIST_TEST_CASE("analytic Jacobian agrees with central differences", "[conformance]", maps::AnyMap) {
   const TestType m{};
   std::mt19937_64 rng(20261213);
   for (int i = 0; i < 200; ++i) {
@@ -26,7 +27,7 @@ TEMPLATE_TEST_CASE("analytic Jacobian agrees with central differences", "[confor
   }
 }
 
-TEMPLATE_TEST_CASE("map images are finite and deterministic", "[conformance]", TAPDYN_ALL_MAPS) {
+TEMPLATE_LIST_TEST_CASE("map images are finite and deterministic", "[conformance]", maps::AnyMap) {
   const TestType m{};
   std::mt19937_64 rng(7);
   for (int i = 0; i < 100; ++i) {
@@ -38,7 +39,7 @@ TEMPLATE_TEST_CASE("map images are finite and deterministic", "[conformance]", T
   }
 }
 
-TEMPLATE_TEST_CASE("maps with constant det J have exactly the analytic value", "[conformance]", TAPDYN_ALL_MAPS) {
+TEMPLATE_LIST_TEST_CASE("maps with constant det J have exactly the analytic value", "[conformance]", maps::AnyMap) {
   const TestType m{};
   const auto& entry = maps::info(maps::AnyMap(m));
   const auto expected = testing::expected_det(m);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// Shared checks every map must pass; the list below is the whole registration.
+// Shared checks every map must pass (run over maps::AnyMap in tests/maps/conformance_test.cpp).
 #include <optional>
 #include <random>
 #include <stdexcept>
@@ -9,11 +9,6 @@
 #include "tapdyn/maps/catalogue.hpp"
 
 namespace tapdyn::testing {
-
-/// Every map of the catalogue (keep in step with maps::AnyMap).
-#define TAPDYN_ALL_MAPS                                                                                    \
-  tapdyn::maps::ComMap, tapdyn::maps::HolmesMap, tapdyn::maps::BouncingBallMap, tapdyn::maps::StandardMap, \
-      tapdyn::maps::LogisticMap, tapdyn::maps::HenonMap, tapdyn::maps::LoziMap, tapdyn::maps::IkedaMap, tapdyn::maps::DelayedLogisticMap
 
 /// A random state where the map is smooth (away from switching lines and kinks) and
 /// defined (the bouncing ball takes off), drawn from a box around the default IC.
@@ -43,7 +38,7 @@ inline std::optional<double> expected_det(const maps::IkedaMap& m) { return m.u 
 
 template <class M>
 state_t<M> random_state(const M& m, std::mt19937_64& rng) {
-  const maps::MapInfo& entry = maps::info(maps::AnyMap(m));
+  const SystemInfo& entry = maps::info(maps::AnyMap(m));
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int attempt = 0; attempt < 10000; ++attempt) {
     state_t<M> x;

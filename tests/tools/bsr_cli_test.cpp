@@ -3,7 +3,7 @@
 // line naming the problem, no output directory left behind).
 #include <filesystem>
 
-#include "pipeline/support.hpp"
+#include "support/files.hpp"
 #include "support/catch.hpp"
 #include "tools/run.hpp"
 

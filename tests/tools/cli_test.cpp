@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: MIT
 // The command line as a user meets it: help, exit codes, one-line errors, no stray files.
+#include <sys/wait.h>
+
+#include <cstdlib>
 #include <filesystem>
 
-#include "pipeline/support.hpp"
+#include "support/files.hpp"
 #include "support/catch.hpp"
 #include "tools/run.hpp"
 #include "tapdyn/core/table.hpp"
@@ -46,6 +49,9 @@ TEST_CASE("bad input: one line on stderr, exit 2, no output file", "[unit]") {
       {"sweep --system com-map --param gamma=0:1:10 --transient -5", "transient = -5"},
       {"sweep --system com-map --param gamma=0:1:10 --ic 1,2,3", "needs 2"},
       {"sweep --system com-map --param gamma=0:1:10 --threads -1", "threads"},
+      {"sweep --system com-map --param gamma=0:1:10 --threads 1e9", "--threads = 1e9; must be in [0, 1024]"},
+      {"sweep --system com-mapp --param gamma=0:1:10", "did you mean 'com-map'"},
+      {"sweeep --system com-map --param gamma=0:1:10", "unknown subcommand 'sweeep' (did you mean 'sweep'?)"},
       {"lyapunov --system henon --iterations 0", "iterations = 0"},
       {"lyapunov --system henon --exponents 3", "exponents = 3"},
       {"scan2d --system henon --param a=0:1:3 --param2 b=0:1:0", "COUNT = 0"},
@@ -125,4 +131,20 @@ TEST_CASE("lyapunov -o writes lambda and stderr columns", "[unit]") {
   CHECK(t.columns == std::vector<std::string>{"ic", "lambda_1", "lambda_2", "stderr_1", "stderr_2"});
   CHECK(tapdyn::read_table_rows(f).size() == 2);
   CHECK(r.out.find("Kaplan-Yorke") != std::string::npos);
+}
+
+TEST_CASE("a write error on standard output is an error, however small the output", "[unit]") {
+  // /dev/full accepts the open and fails every write with ENOSPC (issue 14: these exited 0).
+  if (!fs::exists("/dev/full")) return;
+  for (const char* args : {"systems", "lyapunov --system henon --iterations 1000", "orbit --system henon --record 5 -o -"}) {
+    CAPTURE(args);
+    TempDir d("cli_full");
+    const std::string err = d.file("err.txt");
+    const std::string cmd = std::string("'") + TAPDYN_EXE + "' " + args + " >/dev/full 2>'" + err + "' </dev/null";
+    const int rc = std::system(cmd.c_str());
+    const std::string text = tapdyn::testing::slurp(err);
+    CAPTURE(text);
+    CHECK((WIFEXITED(rc) ? WEXITSTATUS(rc) : -1) == 2);
+    CHECK(text.find("cannot write to standard output") != std::string::npos);
+  }
 }

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "pipeline/support.hpp"
+#include "support/files.hpp"
 #include "support/catch.hpp"
 #include "tapdyn/core/table.hpp"
 #include "tools/run.hpp"

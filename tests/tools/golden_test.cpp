@@ -2,7 +2,7 @@
 // Tiny CLI runs against reviewed outputs in data/golden/, within tolerances (never bytewise).
 #include <cmath>
 
-#include "pipeline/support.hpp"
+#include "support/files.hpp"
 #include "support/catch.hpp"
 #include "tapdyn/core/table.hpp"
 #include "tools/run.hpp"

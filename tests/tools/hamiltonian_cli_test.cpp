@@ -4,7 +4,7 @@
 #include <complex>
 #include <filesystem>
 
-#include "pipeline/support.hpp"
+#include "support/files.hpp"
 #include "support/catch.hpp"
 #include "tapdyn/core/gnuplot.hpp"
 #include "tapdyn/core/table.hpp"

@@ -29,17 +29,17 @@ double dissipation(double w, double e2, double v) {
 
 /// −ÿ0(t), the pseudo-force of the floor frame between velocity jumps. A half-sine tap or a
 /// vibration obeys ÿ0 = −ω² y0 with ω = π/τ or 2πf, and y0 = 0 between taps.
-double pseudo_force(const dem::Floor& f, double t) {
+double pseudo_force(const Floor& f, double t) {
   switch (f.motion) {
-    case dem::FloorMotion::fixed: return 0.0;
-    case dem::FloorMotion::single_tap:
-    case dem::FloorMotion::periodic: {
+    case FloorMotion::fixed: return 0.0;
+    case FloorMotion::single_tap:
+    case FloorMotion::periodic: {
       const double w = std::numbers::pi / f.duration;
-      return w * w * dem::floor_position(f, t);
+      return w * w * floor_position(f, t);
     }
-    case dem::FloorMotion::vibration: {
+    case FloorMotion::vibration: {
       const double w = 2.0 * std::numbers::pi * f.frequency;
-      return w * w * dem::floor_position(f, t);
+      return w * w * floor_position(f, t);
     }
   }
   return 0.0;
@@ -208,7 +208,7 @@ void validate(const BsrParams& p) {
   if (!(p.hyperviscosity >= 0.0 && p.hyperviscosity <= 0.1))
     bad("BsrParams::hyperviscosity", p.hyperviscosity, "must be in [0, 0.1]");
   if (p.n_cells() < 3 * ghosts(p)) bad("BsrParams::height", p.height, "must span at least 6 sphere radii");
-  dem::validate(p.floor);
+  tapdyn::validate(p.floor);
 }
 
 void validate(const RunOptions& o) {
@@ -244,7 +244,7 @@ BsrState initial_state(const BsrParams& p, long long n_spheres) {
   BsrState s;
   const long long n = p.n_cells();
   s.rho.resize(static_cast<std::size_t>(n));
-  s.u.assign(static_cast<std::size_t>(n), -dem::floor_velocity(p.floor, 0.0));
+  s.u.assign(static_cast<std::size_t>(n), -floor_velocity(p.floor, 0.0));
   for (long long i = 0; i < n; ++i)
     s.rho[static_cast<std::size_t>(i)] = initial_density(cell_centre(p, i), n_spheres, p.diameter);
   for (long long k = 0; k < n_spheres; ++k) s.markers.push_back((static_cast<double>(k) + 0.5) * p.diameter);
@@ -328,7 +328,7 @@ double mass_coordinate(const BsrState& s, const BsrParams& p, double xi) {
 
 RelaxResult relax_column(const BsrParams& p0, const BsrState& start, const RelaxOptions& o) {
   BsrParams p = p0;
-  p.floor = dem::Floor{};  // fixed floor
+  p.floor = Floor{};  // fixed floor
   p.source_u = nullptr;
   p.source_rho = nullptr;
   validate(p);
@@ -401,7 +401,7 @@ RelaxResult relax_column(const BsrParams& p0, const BsrState& start, const Relax
   r.residual_velocity = umax();
   for (std::size_t i = 0; i < s.rho.size(); ++i) r.kinetic_energy += 0.5 * p.mass() * s.rho[i] * s.u[i] * s.u[i] * p.cell();
   s.t = 0.0;
-  s.u.assign(s.u.size(), -dem::floor_velocity(p0.floor, 0.0));
+  s.u.assign(s.u.size(), -floor_velocity(p0.floor, 0.0));
   s.markers = start.markers;
   r.state = std::move(s);
   return r;
@@ -424,16 +424,16 @@ RunResult run(const BsrParams& p, const BsrState& s0, const RunOptions& o) {
   const double t_end = s0.t + o.duration;
   // Floor velocity jumps (half-sine starts and ends, a vibration's start): u_rel −= Δẏ0 there.
   std::vector<std::pair<double, double>> jumps;
-  const dem::Floor& fl = p.floor;
-  if (fl.motion == dem::FloorMotion::single_tap || fl.motion == dem::FloorMotion::periodic) {
+  const Floor& fl = p.floor;
+  if (fl.motion == FloorMotion::single_tap || fl.motion == FloorMotion::periodic) {
     const double dv = fl.amplitude * std::numbers::pi / fl.duration;
     for (long long k = 0;; ++k) {
-      const double ts = dem::tap_start(fl, k);
+      const double ts = tap_start(fl, k);
       if (ts < 0.0 || ts > t_end) break;
       if (ts > s0.t) jumps.emplace_back(ts, dv);
       if (ts + fl.duration > s0.t && ts + fl.duration <= t_end) jumps.emplace_back(ts + fl.duration, dv);
     }
-  } else if (fl.motion == dem::FloorMotion::vibration && fl.start > s0.t && fl.start <= t_end) {
+  } else if (fl.motion == FloorMotion::vibration && fl.start > s0.t && fl.start <= t_end) {
     jumps.emplace_back(fl.start, 2.0 * std::numbers::pi * fl.frequency * fl.amplitude);
   }
   std::sort(jumps.begin(), jumps.end());
@@ -442,7 +442,7 @@ RunResult run(const BsrParams& p, const BsrState& s0, const RunOptions& o) {
   const double neg_limit = -o.negative_density_tolerance * rho_ref;
 
   auto record = [&]() {
-    const double y0 = dem::floor_position(fl, s.t), v0 = dem::floor_velocity(fl, s.t);
+    const double y0 = floor_position(fl, s.t), v0 = floor_velocity(fl, s.t);
     r.times.push_back(s.t);
     r.floor_y.push_back(y0);
     for (double m : s.markers) r.markers.push_back(y0 + m);

@@ -3,6 +3,8 @@
 
 #include <cstdio>
 #include <iostream>
+#include <new>
+#include <stdexcept>
 
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/gnuplot.hpp"
@@ -12,6 +14,9 @@ namespace tapdyn::cli {
 
 namespace {
 std::string g_command_line;
+
+/// Largest --threads accepted (oversubscription is allowed: results do not depend on it).
+constexpr long long max_threads = 1024;
 
 template <class T>
 std::string default_text(const T& v) {
@@ -87,7 +92,24 @@ int run_main(CLI::App& app, std::vector<Subcommand>& subs, int argc, char** argv
     if (!s.app->parsed()) continue;
     const std::string name = prog + " " + s.app->get_name();
     try {
-      return s.run();
+      const int rc = s.run();
+      // A write error on standard output (a full disk, a closed pipe, /dev/full) is an error
+      // of the run, even when the output was small enough to sit in the stream's buffer.
+      std::cout.flush();
+      if (std::cout.fail() || std::fflush(stdout) != 0 || std::ferror(stdout)) {
+        std::cerr << name << ": error: cannot write to standard output\n";
+        return exit_usage;
+      }
+      return rc;
+    } catch (const std::bad_alloc&) {
+      // Unwinding has removed the temporaries of the run's AtomicFiles.
+      std::cerr << name << ": error: out of memory: the run needs more memory than this machine gives it "
+                           "(reduce the counts: --record, --points, --crossings, cells, spheres)\n";
+      return exit_failure;
+    } catch (const std::length_error&) {
+      std::cerr << name << ": error: out of memory: a requested size exceeds what can be allocated "
+                           "(reduce the counts: --record, --points, --crossings, cells, spheres)\n";
+      return exit_failure;
     } catch (const InvalidArgument& e) {
       std::cerr << name << ": error: " << e.what() << "\n";
       return exit_usage;
@@ -132,8 +154,19 @@ void add_output_flags(CLI::App& app, SystemFlags& f, const std::string& what) {
 }
 
 void add_thread_flag(CLI::App& app, SystemFlags& f) {
-  app.add_option("--threads", f.threads, "OpenMP threads (0: OpenMP's default, OMP_NUM_THREADS or all cores); results do not depend on it")
-      ->default_str("0")->type_name("N");
+  int& ref = f.threads;
+  app.add_option_function<std::string>(
+         "--threads",
+         [&ref](const std::string& text) {
+           // Integers in the 1e6 form too, as for every count flag.
+           const long long v = parse_integer(text, "--threads");
+           if (v < 0 || v > max_threads)
+             throw InvalidArgument("--threads = " + text + "; must be in [0, " + std::to_string(max_threads) + "]");
+           ref = static_cast<int>(v);
+         },
+         "OpenMP threads (0: OpenMP's default, OMP_NUM_THREADS or all cores); results do not depend on it")
+      ->default_str("0")
+      ->type_name("N");
 }
 
 void check_outputs(const SystemFlags& f, std::initializer_list<std::string> extra_outputs, bool plot_reads_output) {

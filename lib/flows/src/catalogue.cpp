@@ -15,89 +15,21 @@ namespace tapdyn::flows {
 
 namespace {
 
-constexpr double inf = std::numeric_limits<double>::infinity();
-using maps::ParameterInfo;
-
-ParameterInfo param(std::string name, double def, double lo, double hi, bool lo_open, bool hi_open,
-                    std::string units, std::string help) {
-  return ParameterInfo{std::move(name), def, lo, hi, lo_open, hi_open, std::move(units), std::move(help)};
+template <std::size_t... I>
+std::vector<const SystemInfo*> register_all(std::index_sequence<I...>) {
+  std::vector<const SystemInfo*> out;
+  (out.push_back(&SystemRegistry::instance().add(std::variant_alternative_t<I, AnyFlow>::describe())), ...);
+  return out;
 }
 
-/// Pointers to the fields of each flow, in the order of its FlowInfo::parameters.
-std::vector<double*> fields(Lorenz& f) { return {&f.sigma, &f.rho, &f.beta}; }
-std::vector<double*> fields(Rossler& f) { return {&f.a, &f.b, &f.c}; }
-std::vector<double*> fields(Duffing& f) { return {&f.delta, &f.alpha, &f.beta, &f.gamma, &f.omega}; }
-std::vector<double*> fields(Pendulum& f) { return {&f.q, &f.f, &f.omega}; }
-std::vector<double*> fields(HenonHeiles&) { return {}; }
-
-std::vector<FlowInfo> build_catalogue() {
-  std::vector<FlowInfo> c;
-  const Lorenz lo{};
-  c.push_back(FlowInfo{
-      "lorenz",
-      "Lorenz flow x' = sigma (y - x), y' = x (rho - z) - y, z' = x y - beta z",
-      "E. N. Lorenz, J. Atmos. Sci. 20, 130 (1963)",
-      {"x", "y", "z"},
-      {param("sigma", lo.sigma, 0, inf, true, false, "1", "Prandtl number"),
-       param("rho", lo.rho, -inf, inf, false, false, "1", "reduced Rayleigh number"),
-       param("beta", lo.beta, 0, inf, true, false, "1", "geometric factor")},
-      {1.0, 1.0, 1.0},
-      false,
-      "-(sigma + 1 + beta)"});
-  const Rossler ro{};
-  c.push_back(FlowInfo{
-      "rossler",
-      "Rossler flow x' = -y - z, y' = x + a y, z' = b + z (x - c)",
-      "O. E. Rossler, Phys. Lett. A 57, 397 (1976)",
-      {"x", "y", "z"},
-      {param("a", ro.a, -inf, inf, false, false, "1", "a"), param("b", ro.b, -inf, inf, false, false, "1", "b"),
-       param("c", ro.c, -inf, inf, false, false, "1", "c")},
-      {1.0, 1.0, 0.0},
-      false,
-      ""});
-  const Duffing du{};
-  c.push_back(FlowInfo{
-      "duffing",
-      "forced Duffing oscillator x' = v, v' = -delta v - alpha x - beta x^3 + gamma cos(omega t)",
-      "Guckenheimer & Holmes, Nonlinear Oscillations (1983), sec. 2.2",
-      {"x", "v"},
-      {param("delta", du.delta, -inf, inf, false, false, "1", "damping"),
-       param("alpha", du.alpha, -inf, inf, false, false, "1", "linear stiffness"),
-       param("beta", du.beta, -inf, inf, false, false, "1", "cubic stiffness"),
-       param("gamma", du.gamma, -inf, inf, false, false, "1", "forcing amplitude"),
-       param("omega", du.omega, 0, inf, true, false, "rad/time", "forcing angular frequency (period 2 pi/omega)")},
-      {1.0, 0.0},
-      true,
-      "-delta"});
-  const Pendulum pe{};
-  c.push_back(FlowInfo{
-      "pendulum",
-      "driven damped pendulum theta' = w, w' = -q w - sin theta + f cos(omega t) (theta unwrapped)",
-      "G. L. Baker, J. P. Gollub, Chaotic Dynamics (CUP 1996)",
-      {"theta", "w"},
-      {param("q", pe.q, -inf, inf, false, false, "1", "damping"),
-       param("f", pe.f, -inf, inf, false, false, "1", "forcing amplitude"),
-       param("omega", pe.omega, 0, inf, true, false, "rad/time", "forcing angular frequency (period 2 pi/omega)")},
-      {0.2, 0.0},
-      true,
-      "-q"});
-  c.push_back(FlowInfo{
-      "henon-heiles",
-      "Henon-Heiles Hamiltonian H = (px^2 + py^2 + x^2 + y^2)/2 + x^2 y - y^3/3 (energy conserved)",
-      "M. Henon, C. Heiles, Astron. J. 69, 73 (1964)",
-      {"x", "y", "px", "py"},
-      {},
-      // E = 1/8: px = sqrt(2E - py^2 - y^2 + 2 y^3/3) at x = 0, y = 0.1, py = 0.
-      {0.0, 0.1, std::sqrt(0.25 - 0.01 + 2.0 * 0.001 / 3.0), 0.0},
-      false,
-      "0"});
-  return c;
+const std::vector<const SystemInfo*>& storage() {
+  static const std::vector<const SystemInfo*> e =
+      register_all(std::make_index_sequence<std::variant_size_v<AnyFlow>>{});
+  return e;
 }
 
-const std::vector<FlowInfo>& storage() {
-  static const std::vector<FlowInfo> c = build_catalogue();
-  return c;
-}
+// Registered when the module is loaded (see maps/src/catalogue.cpp).
+[[maybe_unused]] const bool registered = !storage().empty();
 
 template <std::size_t I = 0>
 AnyFlow default_by_index(std::size_t i) {
@@ -111,7 +43,7 @@ AnyFlow default_by_index(std::size_t i) {
 
 std::string known_names() {
   std::string s;
-  for (const auto& e : storage()) s += (s.empty() ? "" : ", ") + e.name;
+  for (const SystemInfo* e : storage()) s += (s.empty() ? "" : ", ") + e->name;
   return s;
 }
 
@@ -123,53 +55,55 @@ std::string variable_list(const std::vector<std::string>& v) {
 
 }  // namespace
 
-std::span<const FlowInfo> flow_catalogue() { return storage(); }
+std::span<const SystemInfo* const> flow_catalogue() { return storage(); }
 
 bool is_flow(std::string_view name) {
-  for (const auto& e : storage())
-    if (e.name == name) return true;
+  for (const SystemInfo* e : storage())
+    if (e->name == name) return true;
   return false;
 }
 
-const FlowInfo& find_flow(std::string_view name) {
-  for (const auto& e : storage())
-    if (e.name == name) return e;
-  throw InvalidArgument("unknown flow '" + std::string(name) + "'; known: " + known_names());
+const SystemInfo& find_flow(std::string_view name) {
+  std::vector<std::string> names;
+  for (const SystemInfo* e : storage()) {
+    if (e->name == name) return *e;
+    names.push_back(e->name);
+  }
+  const std::string near = nearest_name(name, names);
+  throw InvalidArgument("unknown flow '" + std::string(name) + "'" +
+                        (near.empty() ? "" : " (did you mean '" + near + "'?)") + "; known: " + known_names());
 }
 
-const FlowInfo& info(const AnyFlow& f) { return storage()[f.index()]; }
+const SystemInfo& info(const AnyFlow& f) { return *storage()[f.index()]; }
 
 AnyFlow make_flow(std::string_view name, std::span<const Assignment> sets) {
-  const FlowInfo& entry = find_flow(name);
-  AnyFlow f = default_by_index(static_cast<std::size_t>(&entry - storage().data()));
+  const SystemInfo& entry = find_flow(name);
+  std::size_t index = 0;
+  while (storage()[index] != &entry) ++index;
+  AnyFlow f = default_by_index(index);
+  for (const auto& a : sets) {
+    const ParameterInfo* p = entry.find_parameter(a.name);
+    if (p == nullptr)
+      throw InvalidArgument("unknown parameter '" + a.name + "' of system " + entry.name +
+                            "; known: " + (entry.parameters.empty() ? "none" : entry.parameter_names()));
+    entry.check_value(*p, a.value);
+  }
   std::visit([&](auto& ff) {
-    auto fl = fields(ff);
-    for (const auto& a : sets) {
-      std::size_t k = 0;
-      while (k < entry.parameters.size() && entry.parameters[k].name != a.name) ++k;
-      if (k == entry.parameters.size()) {
-        std::string known;
-        for (const auto& p : entry.parameters) known += (known.empty() ? "" : ", ") + p.name;
-        throw InvalidArgument("unknown parameter '" + a.name + "' of system " + entry.name +
-                              "; known: " + (known.empty() ? "none" : known));
-      }
-      const auto& p = entry.parameters[k];
-      if (!p.allows(a.value))
-        throw InvalidArgument(entry.name + " parameter " + p.name + " = " + format_double(a.value) + "; must be in " +
-                              p.interval() + " (" + p.help + ")");
-      *fl[k] = a.value;
-    }
+    std::decay_t<decltype(ff)>::visit_parameters(ff, [&](const ParameterSpec& spec, double& field) {
+      for (const auto& a : sets)
+        if (a.name == spec.name) field = a.value;
+    });
   }, f);
   return f;
 }
 
 std::vector<Assignment> parameters(const AnyFlow& f) {
-  const FlowInfo& entry = info(f);
   AnyFlow copy = f;
   std::vector<Assignment> out;
   std::visit([&](auto& ff) {
-    auto fl = fields(ff);
-    for (std::size_t i = 0; i < fl.size(); ++i) out.push_back({entry.parameters[i].name, *fl[i]});
+    std::decay_t<decltype(ff)>::visit_parameters(ff, [&](const ParameterSpec& spec, double& field) {
+      out.push_back({spec.name, field});
+    });
   }, copy);
   return out;
 }
@@ -275,7 +209,7 @@ Plane parse_plane(std::string_view text, const std::vector<std::string>& variabl
 }
 
 void validate(const SectionRequest& r, const AnyFlow& f) {
-  const FlowInfo& e = info(f);
+  const SystemInfo& e = info(f);
   if (r.plane.has_value() == r.strobe_phase.has_value())
     throw InvalidArgument("give exactly one of --plane EXPR and --strobe PHASE");
   if (r.plane) {
@@ -406,16 +340,12 @@ SectionRun section_of(const F& f, const Eigen::VectorXd& ic, const SectionReques
 
 SectionRun run_section(const AnyFlow& f, const Eigen::VectorXd& ic, const SectionRequest& r) {
   validate(r, f);
-  if (ic.size() != dimension(f))
-    throw InvalidArgument("initial condition has " + std::to_string(ic.size()) + " values; " + info(f).name + " needs " +
-                          std::to_string(dimension(f)));
+  info(f).check_ic(std::span(ic.data(), static_cast<std::size_t>(ic.size())));
   return std::visit([&](const auto& ff) { return section_of(ff, ic, r); }, f);
 }
 
 FlowLyapunovResult lyapunov(const AnyFlow& f, const Eigen::VectorXd& ic, const FlowLyapunovOptions& o) {
-  if (ic.size() != dimension(f))
-    throw InvalidArgument("initial condition has " + std::to_string(ic.size()) + " values; " + info(f).name + " needs " +
-                          std::to_string(dimension(f)));
+  info(f).check_ic(std::span(ic.data(), static_cast<std::size_t>(ic.size())));
   return std::visit([&](const auto& ff) {
     using F = std::decay_t<decltype(ff)>;
     validate(o, dimension_v<F>);
@@ -432,7 +362,7 @@ FlowLyapunovResult lyapunov(const AnyFlow& f, const Eigen::VectorXd& ic, const F
   }, f);
 }
 
-void describe(const SectionRequest& r, const FlowInfo& e, Provenance& p) {
+void describe(const SectionRequest& r, const SystemInfo& e, Provenance& p) {
   if (r.plane) {
     std::string s;
     for (Eigen::Index i = 0; i < r.plane->normal.size(); ++i) {
@@ -467,7 +397,7 @@ void append_crossing(std::string& row, const Crossing& c) {
 }
 
 void write_section_table(const std::vector<SectionRun>& runs, const std::vector<std::vector<double>>& ics,
-                         const FlowInfo& e, Provenance prov, AtomicFile& out) {
+                         const SystemInfo& e, Provenance prov, AtomicFile& out) {
   for (std::size_t k = 0; k < runs.size(); ++k) {
     std::string ic;
     for (double v : ics[k]) ic += (ic.empty() ? "" : ",") + format_double(v);

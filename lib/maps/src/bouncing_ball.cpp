@@ -1,12 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "tapdyn/maps/bouncing_ball.hpp"
 
-#include <gsl/gsl_errno.h>
-#include <gsl/gsl_roots.h>
-
 #include <cmath>
 #include <limits>
 
+#include "tapdyn/core/root.hpp"
 #include "tapdyn/core/wrap.hpp"
 
 namespace tapdyn::maps {
@@ -21,28 +19,10 @@ struct Flight {
   double rel_velocity(double d) const { return v - d - gamma * std::cos(phi + d); }
 };
 
-double gap_fn(double d, void* p) { return static_cast<const Flight*>(p)->gap(d); }
-
-/// Brent on [lo, hi] with gap(lo) > 0 >= gap(hi); returns the root.
+/// Brent on [lo, hi] with gap(lo) > 0 >= gap(hi); returns the root. Relative tolerance 4ε on
+/// Δ: the root is then exact to round-off of the gap function.
 double brent(const Flight& fl, double lo, double hi) {
-  gsl_function fn{&gap_fn, const_cast<Flight*>(&fl)};
-  gsl_root_fsolver* s = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
-  double root = std::numeric_limits<double>::quiet_NaN();
-  if (s == nullptr || gsl_root_fsolver_set(s, &fn, lo, hi) != GSL_SUCCESS) {
-    if (s) gsl_root_fsolver_free(s);
-    return root;
-  }
-  for (int it = 0; it < 200; ++it) {
-    if (gsl_root_fsolver_iterate(s) != GSL_SUCCESS) break;
-    const double a = gsl_root_fsolver_x_lower(s), b = gsl_root_fsolver_x_upper(s);
-    // Relative tolerance 4ε on Δ: the root is then exact to round-off of the gap function.
-    if (gsl_root_test_interval(a, b, 0.0, 4 * std::numeric_limits<double>::epsilon()) == GSL_SUCCESS) {
-      root = gsl_root_fsolver_root(s);
-      break;
-    }
-  }
-  gsl_root_fsolver_free(s);
-  return root;
+  return brent_root([&fl](double d) { return fl.gap(d); }, lo, hi, 0.0, 4 * std::numeric_limits<double>::epsilon());
 }
 
 }  // namespace

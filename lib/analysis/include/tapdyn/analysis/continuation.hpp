@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "tapdyn/analysis/periodic.hpp"
+#include "tapdyn/core/root.hpp"
 #include "tapdyn/core/error.hpp"
 #include <algorithm>
 
@@ -97,10 +98,6 @@ struct ContinuationResult {
 };
 
 namespace detail {
-/// Brent's method (GSL) on f over [a, b] (f(a), f(b) of opposite signs), absolute tolerance tol.
-/// NaN if f fails (non-finite) or no convergence.
-double brent_root(const std::function<double(double)>& f, double a, double b, double tol);
-
 /// Works on one family and one period: corrections, tangents and test functions.
 template <map_family F>
 struct Continuer {

@@ -55,7 +55,7 @@ struct BranchRunner {
       if (!c.point_at(u, t, s, us)) return std::nan("");
       return psi(us);
     };
-    const double s = brent_root(f, 0.0, h, o.locate_tolerance);
+    const double s = tapdyn::brent_root(f, 0.0, h, o.locate_tolerance, 0.0);
     if (!std::isfinite(s)) return false;
     Vec us;
     if (!c.point_at(u, t, s, us)) return false;

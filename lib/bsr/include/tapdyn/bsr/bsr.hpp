@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "tapdyn/core/status.hpp"
-#include "tapdyn/dem/floor.hpp"
+#include "tapdyn/core/floor.hpp"
 
 namespace tapdyn::bsr {
 
@@ -31,7 +31,7 @@ struct BsrParams {
   double m0 = 1.0;              ///< dimensionless fitting factor: kernel prefactor K1/(m m0)
   bool interaction = true;      ///< false: the kernel is off (free fall tests)
   double drag = 0.0;            ///< γ (1/s) of an added drag −γ u (floor frame); 0 except for relax_column (docs/bsr.md)
-  dem::Floor floor;             ///< floor motion y0(t); the solver works in the floor frame
+  Floor floor;             ///< floor motion y0(t); the solver works in the floor frame
   double height = 4.0;          ///< grid top above the floor (cm)
   long long cells_per_radius = 5;  ///< r/h (integer, so the kernel support ±2r falls on grid points)
   double hyperviscosity = 1.0 / 32.0;  ///< κ of the 4th-difference damping −κ c/h Δ⁴ (docs/bsr.md)

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "tapdyn/dem/floor.hpp"
+#include "tapdyn/core/floor.hpp"
 
 namespace tapdyn::dem {
 

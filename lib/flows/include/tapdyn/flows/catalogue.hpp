@@ -17,33 +17,22 @@
 #include "tapdyn/flows/lyapunov.hpp"
 #include "tapdyn/flows/poincare.hpp"
 #include "tapdyn/flows/systems.hpp"
-#include "tapdyn/maps/catalogue.hpp"
+#include "tapdyn/core/system.hpp"
 
 namespace tapdyn::flows {
 
-/// Every flow of the catalogue, in catalogue order.
+/// Every built-in flow, in catalogue order: the one registration of a flow (its entry is
+/// the type's `describe()`, registered in the SystemRegistry as SystemKind::flow).
 using AnyFlow = std::variant<Lorenz, Rossler, Duffing, Pendulum, HenonHeiles>;
 
-/// Catalogue entry of one flow.
-struct FlowInfo {
-  std::string name;                             ///< catalogue name, e.g. "lorenz"
-  std::string description;                      ///< one line: the equations
-  std::string source;                           ///< reference
-  std::vector<std::string> variables;           ///< state variable names
-  std::vector<maps::ParameterInfo> parameters;  ///< the flow's fields
-  std::vector<double> default_ic;               ///< initial condition used when none is given
-  bool forced = false;                          ///< periodically forced (period 2 pi / omega)
-  std::string divergence;                       ///< div f if constant ("" otherwise), for the report
-};
-
 /// All entries, in the order of AnyFlow's alternatives.
-std::span<const FlowInfo> flow_catalogue();
+std::span<const SystemInfo* const> flow_catalogue();
 /// True if `name` is a flow of the catalogue.
 bool is_flow(std::string_view name);
 /// The entry called `name`; throws InvalidArgument "unknown flow 'x'; known: …".
-const FlowInfo& find_flow(std::string_view name);
+const SystemInfo& find_flow(std::string_view name);
 /// Entry of the flow held by `f`.
-const FlowInfo& info(const AnyFlow& f);
+const SystemInfo& info(const AnyFlow& f);
 /// Builds flow `name` with defaults, then applies `sets`, each checked against its interval.
 AnyFlow make_flow(std::string_view name, std::span<const Assignment> sets = {});
 /// Current parameter values, in catalogue order.
@@ -80,7 +69,7 @@ struct SectionRequest {
 void validate(const SectionRequest& r, const AnyFlow& f);
 /// Adds the section settings to a data file's provenance: "plane = 1*z = 27" and direction, or
 /// the strobe phase; crossings, transient, time limit and the integrator settings.
-void describe(const SectionRequest& r, const FlowInfo& e, Provenance& p);
+void describe(const SectionRequest& r, const SystemInfo& e, Provenance& p);
 
 /// Recorded crossings of one orbit.
 struct SectionRun {
@@ -101,7 +90,7 @@ void append_crossing(std::string& row, const Crossing& c);
 /// status, crossings and message), the columns t, direction and the variables of `e`, and
 /// the runs' rows as blocks separated by two blank lines (gnuplot's `index`).
 void write_section_table(const std::vector<SectionRun>& runs, const std::vector<std::vector<double>>& ics,
-                         const FlowInfo& e, Provenance prov, AtomicFile& out);
+                         const SystemInfo& e, Provenance prov, AtomicFile& out);
 
 /// Lyapunov spectrum of a catalogue flow (see flow_lyapunov_spectrum).
 FlowLyapunovResult lyapunov(const AnyFlow& f, const Eigen::VectorXd& ic, const FlowLyapunovOptions& o);

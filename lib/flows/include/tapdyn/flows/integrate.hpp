@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "tapdyn/core/concepts.hpp"
+#include "tapdyn/core/jacobian.hpp"
 
 namespace tapdyn::flows {
 
@@ -36,27 +37,23 @@ concept periodically_forced = requires(const F& f) {
   { f.period() } -> std::convertible_to<double>;
 };
 
-/// Jacobian ∂f/∂x of a vector field at (x, t): analytic if given, else central differences
-/// with hᵢ = ∛ε·max(1, |xᵢ|) (error ≈ ε^(2/3) relative for smooth fields).
+/// Jacobian ∂f/∂x of a vector field at (x, t): analytic if given, else core's
+/// central_difference_jacobian of x ↦ f(x, t) (error ≈ ε^(2/3) relative for smooth fields).
 template <vector_field F>
 jacobian_t<F> flow_jacobian(const F& f, const state_t<F>& x, double t) {
-  jacobian_t<F> j;
   if constexpr (has_flow_jacobian<F>) {
+    jacobian_t<F> j;
     f.jacobian(x, j, t);
+    return j;
   } else {
-    const double cbrt_eps = std::cbrt(std::numeric_limits<double>::epsilon());
-    state_t<F> fp, fm;
-    for (int i = 0; i < x.size(); ++i) {
-      const double h = cbrt_eps * std::max(1.0, std::abs(x(i)));
-      state_t<F> xp = x, xm = x;
-      xp(i) += h;
-      xm(i) -= h;
-      f(xp, fp, t);
-      f(xm, fm, t);
-      j.col(i) = (fp - fm) / (xp(i) - xm(i));
-    }
+    return central_difference_jacobian<jacobian_t<F>>(
+        [&f, t](const state_t<F>& y) {
+          state_t<F> d;
+          f(y, d, t);
+          return d;
+        },
+        x);
   }
-  return j;
 }
 
 /// Integration method.

@@ -5,7 +5,10 @@
 /// `jacobian(x, J, t)` (checked against finite differences in tests/flows).
 #include <Eigen/Core>
 #include <cmath>
+#include <limits>
 #include <numbers>
+
+#include "tapdyn/core/system.hpp"
 
 namespace tapdyn::flows {
 
@@ -25,6 +28,29 @@ struct Lorenz {
   void jacobian(const State& s, Eigen::Matrix3d& j, double /*t*/) const {
     j << -sigma, sigma, 0.0, rho - s(2), -1.0, -s(0), s(1), s(0), -beta;
   }
+
+  /// Catalogue entry (tapdyn::SystemInfo); the flow is registered by its place in flows::AnyFlow.
+  static SystemInfo describe() {
+    SystemInfo e;
+    e.name = "lorenz";
+    e.kind = SystemKind::flow;
+    e.description = "Lorenz flow x' = sigma (y - x), y' = x (rho - z) - y, z' = x y - beta z";
+    e.source = "E. N. Lorenz, J. Atmos. Sci. 20, 130 (1963)";
+    e.variables = {"x", "y", "z"};
+    e.parameters = parameter_infos<Lorenz>();
+    e.default_ic = {1.0, 1.0, 1.0};
+    e.forced = false;
+    e.divergence = "-(sigma + 1 + beta)";
+    return e;
+  }
+  /// v(spec, field) for each parameter, in catalogue order.
+  template <class Self, class V>
+  static void visit_parameters(Self& m, V&& v) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    v(ParameterSpec{"sigma", 0, inf, true, false, "1", "Prandtl number"}, m.sigma);
+    v(ParameterSpec{"rho", -inf, inf, false, false, "1", "reduced Rayleigh number"}, m.rho);
+    v(ParameterSpec{"beta", 0, inf, true, false, "1", "geometric factor"}, m.beta);
+  }
 };
 
 /// Rössler flow ẋ = −y − z, ẏ = x + a y, ż = b + z(x − c).
@@ -41,6 +67,29 @@ struct Rossler {
   }
   void jacobian(const State& s, Eigen::Matrix3d& j, double /*t*/) const {
     j << 0.0, -1.0, -1.0, 1.0, a, 0.0, s(2), 0.0, s(0) - c;
+  }
+
+  /// Catalogue entry (tapdyn::SystemInfo); the flow is registered by its place in flows::AnyFlow.
+  static SystemInfo describe() {
+    SystemInfo e;
+    e.name = "rossler";
+    e.kind = SystemKind::flow;
+    e.description = "Rossler flow x' = -y - z, y' = x + a y, z' = b + z (x - c)";
+    e.source = "O. E. Rossler, Phys. Lett. A 57, 397 (1976)";
+    e.variables = {"x", "y", "z"};
+    e.parameters = parameter_infos<Rossler>();
+    e.default_ic = {1.0, 1.0, 0.0};
+    e.forced = false;
+    e.divergence = "";
+    return e;
+  }
+  /// v(spec, field) for each parameter, in catalogue order.
+  template <class Self, class V>
+  static void visit_parameters(Self& m, V&& v) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    v(ParameterSpec{"a", -inf, inf, false, false, "1", "a"}, m.a);
+    v(ParameterSpec{"b", -inf, inf, false, false, "1", "b"}, m.b);
+    v(ParameterSpec{"c", -inf, inf, false, false, "1", "c"}, m.c);
   }
 };
 
@@ -62,6 +111,31 @@ struct Duffing {
   void jacobian(const State& s, Eigen::Matrix2d& j, double /*t*/) const {
     j << 0.0, 1.0, -alpha - 3.0 * beta * s(0) * s(0), -delta;
   }
+
+  /// Catalogue entry (tapdyn::SystemInfo); the flow is registered by its place in flows::AnyFlow.
+  static SystemInfo describe() {
+    SystemInfo e;
+    e.name = "duffing";
+    e.kind = SystemKind::flow;
+    e.description = "forced Duffing oscillator x' = v, v' = -delta v - alpha x - beta x^3 + gamma cos(omega t)";
+    e.source = "Guckenheimer & Holmes, Nonlinear Oscillations (1983), sec. 2.2";
+    e.variables = {"x", "v"};
+    e.parameters = parameter_infos<Duffing>();
+    e.default_ic = {1.0, 0.0};
+    e.forced = true;
+    e.divergence = "-delta";
+    return e;
+  }
+  /// v(spec, field) for each parameter, in catalogue order.
+  template <class Self, class V>
+  static void visit_parameters(Self& m, V&& v) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    v(ParameterSpec{"delta", -inf, inf, false, false, "1", "damping"}, m.delta);
+    v(ParameterSpec{"alpha", -inf, inf, false, false, "1", "linear stiffness"}, m.alpha);
+    v(ParameterSpec{"beta", -inf, inf, false, false, "1", "cubic stiffness"}, m.beta);
+    v(ParameterSpec{"gamma", -inf, inf, false, false, "1", "forcing amplitude"}, m.gamma);
+    v(ParameterSpec{"omega", 0, inf, true, false, "rad/time", "forcing angular frequency (period 2 pi/omega)"}, m.omega);
+  }
 };
 
 /// Driven damped pendulum θ̈ + q θ̇ + sin θ = f cos ωt on (θ, θ̇), θ unwrapped.
@@ -78,6 +152,29 @@ struct Pendulum {
   }
   void jacobian(const State& s, Eigen::Matrix2d& j, double /*t*/) const {
     j << 0.0, 1.0, -std::cos(s(0)), -q;
+  }
+
+  /// Catalogue entry (tapdyn::SystemInfo); the flow is registered by its place in flows::AnyFlow.
+  static SystemInfo describe() {
+    SystemInfo e;
+    e.name = "pendulum";
+    e.kind = SystemKind::flow;
+    e.description = "driven damped pendulum theta' = w, w' = -q w - sin theta + f cos(omega t) (theta unwrapped)";
+    e.source = "G. L. Baker, J. P. Gollub, Chaotic Dynamics (CUP 1996)";
+    e.variables = {"theta", "w"};
+    e.parameters = parameter_infos<Pendulum>();
+    e.default_ic = {0.2, 0.0};
+    e.forced = true;
+    e.divergence = "-q";
+    return e;
+  }
+  /// v(spec, field) for each parameter, in catalogue order.
+  template <class Self, class V>
+  static void visit_parameters(Self& m, V&& v) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    v(ParameterSpec{"q", -inf, inf, false, false, "1", "damping"}, m.q);
+    v(ParameterSpec{"f", -inf, inf, false, false, "1", "forcing amplitude"}, m.f);
+    v(ParameterSpec{"omega", 0, inf, true, false, "rad/time", "forcing angular frequency (period 2 pi/omega)"}, m.omega);
   }
 };
 
@@ -99,6 +196,25 @@ struct HenonHeiles {
     return 0.5 * (s(2) * s(2) + s(3) * s(3) + s(0) * s(0) + s(1) * s(1)) + s(0) * s(0) * s(1) -
            s(1) * s(1) * s(1) / 3.0;
   }
+
+  /// Catalogue entry (tapdyn::SystemInfo); the flow is registered by its place in flows::AnyFlow.
+  static SystemInfo describe() {
+    SystemInfo e;
+    e.name = "henon-heiles";
+    e.kind = SystemKind::flow;
+    e.description = "Henon-Heiles Hamiltonian H = (px^2 + py^2 + x^2 + y^2)/2 + x^2 y - y^3/3 (energy conserved)";
+    e.source = "M. Henon, C. Heiles, Astron. J. 69, 73 (1964)";
+    e.variables = {"x", "y", "px", "py"};
+    e.parameters = {};
+    // E = 1/8: px = sqrt(2E - py^2 - y^2 + 2 y^3/3) at x = 0, y = 0.1, py = 0.
+    e.default_ic = {0.0, 0.1, std::sqrt(0.25 - 0.01 + 2.0 * 0.001 / 3.0), 0.0};
+    e.forced = false;
+    e.divergence = "0";
+    return e;
+  }
+  /// No parameters.
+  template <class Self, class V>
+  static void visit_parameters(Self&, V&&) {}
 };
 
 }  // namespace tapdyn::flows

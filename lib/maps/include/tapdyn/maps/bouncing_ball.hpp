@@ -1,7 +1,11 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 #include <Eigen/Core>
+#include <limits>
 #include <numbers>
+#include <vector>
+
+#include "tapdyn/core/system.hpp"
 
 namespace tapdyn::maps {
 
@@ -30,6 +34,29 @@ struct BouncingBallMap {
 
   /// Flight time Δ > 0 to the next impact from (φ, V), or NaN if the ball cannot take off.
   double flight_time(double phi, double v) const;
+
+  /// Catalogue entry (tapdyn::SystemInfo); the map is registered by its place in maps::AnyMap.
+  static SystemInfo describe() {
+    SystemInfo e;
+    e.name = "bouncing-ball";
+    e.description = "exact impact map of a ball on a table s = A sin(omega t); phase phi = omega t, velocity in g/omega";
+    e.source = "Holmes, J. Sound Vib. 84, 173 (1982); Luck & Mehta, Phys. Rev. E 48, 3988 (1993)";
+    e.variables = {"phi", "v"};
+    e.parameters = parameter_infos<BouncingBallMap>();
+    e.default_ic = {0.6, 3.2};
+    e.ic_low = {0.0, 2.0};
+    e.ic_high = {2 * std::numbers::pi, 6.0};
+    e.constant_det = false;
+    e.plot_variable = 1;
+    return e;
+  }
+  /// v(spec, field) for each parameter, in catalogue order.
+  template <class Self, class V>
+  static void visit_parameters(Self& m, V&& v) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    v(ParameterSpec{"Gamma", 0, inf, true, false, "1", "normalised table acceleration A omega^2 / g"}, m.big_gamma);
+    v(ParameterSpec{"e", 0, 1, true, false, "1", "restitution coefficient"}, m.e);
+  }
 };
 
 }  // namespace tapdyn::maps

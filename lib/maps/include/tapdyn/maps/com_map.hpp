@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 #include <Eigen/Core>
-#include <cmath>
+#include <limits>
 #include <numbers>
+#include <vector>
+#include <cmath>
 
 #include "tapdyn/core/wrap.hpp"
+
+#include "tapdyn/core/system.hpp"
 
 namespace tapdyn::maps {
 
@@ -70,6 +74,52 @@ struct ComMap {
     m.period = p.omega * p.tap_period;
     m.gamma = com_gamma(p);
     return m;
+  }
+
+  /// Catalogue entry (tapdyn::SystemInfo); the map is registered by its place in maps::AnyMap.
+  static SystemInfo describe() {
+    SystemInfo e;
+    e.name = "com-map";
+    e.description = "centre of mass of a periodically tapped column: th' = (th + v) mod P, v' = rho v + gamma W(th'), "
+                   "W(s) = cos s on [0, pi], 0 on (pi, P)";
+    e.source = "Blackmore, Rosato, Tricoche, Urban, Zou, Physica D 273-274, 14 (2014)";
+    e.variables = {"theta", "v"};
+    e.parameters = parameter_infos<ComMap>();
+    e.physical = physical_infos();
+    e.default_ic = {1.0, 0.5};
+    e.ic_low = {0.0, 0.0};
+    e.ic_high = {2 * std::numbers::pi, 10.0};
+    e.constant_det = true;
+    e.plot_variable = 1;
+    return e;
+  }
+  /// v(spec, field) for each parameter, in catalogue order.
+  template <class Self, class V>
+  static void visit_parameters(Self& m, V&& v) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    v(ParameterSpec{"rho", 0, 1, true, false, "1", "restitution rho = e"}, m.rho);
+    v(ParameterSpec{"gamma", 0, inf, false, false, "1", "forcing gamma = 2 omega^2 a (1 + rho) / g*, g* = g/N"}, m.gamma);
+    v(ParameterSpec{"P", 0, inf, true, false, "rad", "tap period in phase units, P = omega T"}, m.period);
+  }
+  /// The physical parameters (from_physical converts them), in catalogue order.
+  using Physical = TapPhysical;
+  template <class V>
+  static void visit_physical(Physical& p, V&& v) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    v(ParameterSpec{"e", 0, 1, true, false, "1", "restitution coefficient (sets rho)"}, p.e);
+    v(ParameterSpec{"a", 0, inf, false, false, "m", "tap amplitude"}, p.a);
+    v(ParameterSpec{"omega", 0, inf, true, false, "rad/s", "tap angular frequency (half sine lasts pi/omega)"}, p.omega);
+    v(ParameterSpec{"T", 0, inf, true, false, "s", "tap period (1/f)"}, p.tap_period);
+    v(ParameterSpec{"N", 1, inf, false, false, "1", "number of particles in the column"}, p.n_particles);
+    v(ParameterSpec{"g", 0, inf, true, false, "m/s^2", "gravitational acceleration"}, p.g);
+  }
+  static std::vector<ParameterInfo> physical_infos() {
+    Physical p{};
+    std::vector<ParameterInfo> out;
+    visit_physical(p, [&](const ParameterSpec& s, double& f) {
+      out.push_back(ParameterInfo{s.name, f, s.min, s.max, s.min_open, s.max_open, s.units, s.help});
+    });
+    return out;
   }
 };
 

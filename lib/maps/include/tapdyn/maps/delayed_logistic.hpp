@@ -1,6 +1,11 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 #include <Eigen/Core>
+#include <limits>
+#include <numbers>
+#include <vector>
+
+#include "tapdyn/core/system.hpp"
 
 namespace tapdyn::maps {
 
@@ -17,6 +22,28 @@ struct DelayedLogisticMap {
     Eigen::Matrix2d j;
     j << 0.0, 1.0, -r * x(1), r * (1.0 - x(0));
     return j;
+  }
+
+  /// Catalogue entry (tapdyn::SystemInfo); the map is registered by its place in maps::AnyMap.
+  static SystemInfo describe() {
+    SystemInfo e;
+    e.name = "delayed-logistic";
+    e.description = "delayed logistic map x' = y, y' = r y (1 - x); Neimark-Sacker of the fixed point at r = 2";
+    e.source = "Aronson, Chory, Hall, McGehee, Commun. Math. Phys. 83, 303 (1982)";
+    e.variables = {"x", "y"};
+    e.parameters = parameter_infos<DelayedLogisticMap>();
+    e.default_ic = {0.4, 0.4};
+    e.ic_low = {0.1, 0.1};
+    e.ic_high = {0.9, 0.9};
+    e.constant_det = false;
+    e.plot_variable = 0;
+    return e;
+  }
+  /// v(spec, field) for each parameter, in catalogue order.
+  template <class Self, class V>
+  static void visit_parameters(Self& m, V&& v) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    v(ParameterSpec{"r", -inf, inf, false, false, "1", "growth rate"}, m.r);
   }
 };
 

@@ -1,6 +1,11 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 #include <Eigen/Core>
+#include <limits>
+#include <numbers>
+#include <vector>
+
+#include "tapdyn/core/system.hpp"
 
 namespace tapdyn::maps {
 
@@ -19,6 +24,29 @@ struct HenonMap {
     Eigen::Matrix2d j;
     j << -2.0 * a * x(0), 1.0, b, 0.0;
     return j;
+  }
+
+  /// Catalogue entry (tapdyn::SystemInfo); the map is registered by its place in maps::AnyMap.
+  static SystemInfo describe() {
+    SystemInfo e;
+    e.name = "henon";
+    e.description = "Henon map x' = 1 - a x^2 + y, y' = b x";
+    e.source = "M. Henon, Commun. Math. Phys. 50, 69 (1976)";
+    e.variables = {"x", "y"};
+    e.parameters = parameter_infos<HenonMap>();
+    e.default_ic = {0.1, 0.1};
+    e.ic_low = {-0.5, -0.2};
+    e.ic_high = {0.5, 0.2};
+    e.constant_det = true;
+    e.plot_variable = 0;
+    return e;
+  }
+  /// v(spec, field) for each parameter, in catalogue order.
+  template <class Self, class V>
+  static void visit_parameters(Self& m, V&& v) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    v(ParameterSpec{"a", -inf, inf, false, false, "1", "nonlinearity"}, m.a);
+    v(ParameterSpec{"b", -inf, inf, false, false, "1", "contraction, det J = -b"}, m.b);
   }
 };
 

@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 #include <Eigen/Core>
-#include <cmath>
+#include <limits>
 #include <numbers>
+#include <vector>
+#include <cmath>
 
 #include "tapdyn/core/wrap.hpp"
+
+#include "tapdyn/core/system.hpp"
 
 namespace tapdyn::maps {
 
@@ -30,6 +34,29 @@ struct HolmesMap {
     return j;
   }
   State periods() const { return State(2 * std::numbers::pi, 0.0); }
+
+  /// Catalogue entry (tapdyn::SystemInfo); the map is registered by its place in maps::AnyMap.
+  static SystemInfo describe() {
+    SystemInfo e;
+    e.name = "holmes";
+    e.description = "Holmes' bouncing-ball map (high-bounce limit): phi' = phi + v, v' = alpha v - gamma cos(phi + v)";
+    e.source = "P. J. Holmes, J. Sound Vib. 84, 173 (1982)";
+    e.variables = {"phi", "v"};
+    e.parameters = parameter_infos<HolmesMap>();
+    e.default_ic = {1.0, 6.0};
+    e.ic_low = {0.0, 0.0};
+    e.ic_high = {2 * std::numbers::pi, 12.0};
+    e.constant_det = true;
+    e.plot_variable = 1;
+    return e;
+  }
+  /// v(spec, field) for each parameter, in catalogue order.
+  template <class Self, class V>
+  static void visit_parameters(Self& m, V&& v) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    v(ParameterSpec{"alpha", 0, 1, true, false, "1", "dissipation (restitution), det J = alpha"}, m.alpha);
+    v(ParameterSpec{"gamma", 0, inf, false, false, "1", "forcing amplitude"}, m.gamma);
+  }
 };
 
 }  // namespace tapdyn::maps

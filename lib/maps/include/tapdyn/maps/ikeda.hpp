@@ -1,7 +1,12 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 #include <Eigen/Core>
+#include <limits>
+#include <numbers>
+#include <vector>
 #include <cmath>
+
+#include "tapdyn/core/system.hpp"
 
 namespace tapdyn::maps {
 
@@ -33,6 +38,31 @@ struct IkedaMap {
     Eigen::Matrix2d j;
     j << u * (c + rx * tx), u * (-s + rx * ty), u * (s + ry * tx), u * (c + ry * ty);
     return j;
+  }
+
+  /// Catalogue entry (tapdyn::SystemInfo); the map is registered by its place in maps::AnyMap.
+  static SystemInfo describe() {
+    SystemInfo e;
+    e.name = "ikeda";
+    e.description = "Ikeda map z' = a + u z exp(i (kappa - eta / (1 + |z|^2))), z = x + i y";
+    e.source = "K. Ikeda, Opt. Commun. 30, 257 (1979)";
+    e.variables = {"x", "y"};
+    e.parameters = parameter_infos<IkedaMap>();
+    e.default_ic = {0.1, 0.1};
+    e.ic_low = {-1.0, -1.0};
+    e.ic_high = {1.0, 1.0};
+    e.constant_det = true;
+    e.plot_variable = 0;
+    return e;
+  }
+  /// v(spec, field) for each parameter, in catalogue order.
+  template <class Self, class V>
+  static void visit_parameters(Self& m, V&& v) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    v(ParameterSpec{"u", 0, 1, true, false, "1", "dissipation, det J = u^2"}, m.u);
+    v(ParameterSpec{"a", -inf, inf, false, false, "1", "input field amplitude"}, m.a);
+    v(ParameterSpec{"kappa", -inf, inf, false, false, "rad", "cavity phase offset"}, m.kappa);
+    v(ParameterSpec{"eta", -inf, inf, false, false, "rad", "nonlinear phase strength"}, m.eta);
   }
 };
 

@@ -1,6 +1,11 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 #include <Eigen/Core>
+#include <limits>
+#include <numbers>
+#include <vector>
+
+#include "tapdyn/core/system.hpp"
 
 namespace tapdyn::maps {
 
@@ -14,6 +19,27 @@ struct LogisticMap {
   State operator()(const State& x) const { return State(r * x(0) * (1.0 - x(0))); }
   Eigen::Matrix<double, 1, 1> jacobian(const State& x) const {
     return Eigen::Matrix<double, 1, 1>(r * (1.0 - 2.0 * x(0)));
+  }
+
+  /// Catalogue entry (tapdyn::SystemInfo); the map is registered by its place in maps::AnyMap.
+  static SystemInfo describe() {
+    SystemInfo e;
+    e.name = "logistic";
+    e.description = "logistic map x' = r x (1 - x)";
+    e.source = "R. M. May, Nature 261, 459 (1976)";
+    e.variables = {"x"};
+    e.parameters = parameter_infos<LogisticMap>();
+    e.default_ic = {0.3};
+    e.ic_low = {0.0};
+    e.ic_high = {1.0};
+    e.constant_det = false;
+    e.plot_variable = 0;
+    return e;
+  }
+  /// v(spec, field) for each parameter, in catalogue order.
+  template <class Self, class V>
+  static void visit_parameters(Self& m, V&& v) {
+    v(ParameterSpec{"r", 0, 4, false, false, "1", "growth rate (orbits of [0,1] stay there for 0 <= r <= 4)"}, m.r);
   }
 };
 

@@ -1,7 +1,12 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 #include <Eigen/Core>
+#include <limits>
+#include <numbers>
+#include <vector>
 #include <cmath>
+
+#include "tapdyn/core/system.hpp"
 
 namespace tapdyn::maps {
 
@@ -23,6 +28,29 @@ struct LoziMap {
   }
   /// Smooth piece of the step from x: the kink of |x| at x = 0 is a border-collision boundary.
   long long piece(const State& x) const { return x(0) >= 0.0 ? 1 : 0; }
+
+  /// Catalogue entry (tapdyn::SystemInfo); the map is registered by its place in maps::AnyMap.
+  static SystemInfo describe() {
+    SystemInfo e;
+    e.name = "lozi";
+    e.description = "Lozi map x' = 1 - a |x| + y, y' = b x";
+    e.source = "R. Lozi, J. Phys. Colloques 39, C5-9 (1978)";
+    e.variables = {"x", "y"};
+    e.parameters = parameter_infos<LoziMap>();
+    e.default_ic = {0.1, 0.1};
+    e.ic_low = {-0.5, -0.2};
+    e.ic_high = {0.5, 0.2};
+    e.constant_det = true;
+    e.plot_variable = 0;
+    return e;
+  }
+  /// v(spec, field) for each parameter, in catalogue order.
+  template <class Self, class V>
+  static void visit_parameters(Self& m, V&& v) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    v(ParameterSpec{"a", -inf, inf, false, false, "1", "slope"}, m.a);
+    v(ParameterSpec{"b", -inf, inf, false, false, "1", "contraction, det J = -b"}, m.b);
+  }
 };
 
 }  // namespace tapdyn::maps

@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 #include <Eigen/Core>
-#include <cmath>
+#include <limits>
 #include <numbers>
+#include <vector>
+#include <cmath>
 
 #include "tapdyn/core/wrap.hpp"
+
+#include "tapdyn/core/system.hpp"
 
 namespace tapdyn::maps {
 
@@ -29,6 +33,28 @@ struct StandardMap {
     return j;
   }
   State periods() const { return State(2 * std::numbers::pi, 2 * std::numbers::pi); }
+
+  /// Catalogue entry (tapdyn::SystemInfo); the map is registered by its place in maps::AnyMap.
+  static SystemInfo describe() {
+    SystemInfo e;
+    e.name = "standard";
+    e.description = "Chirikov standard map on the torus: p' = p + K sin th, th' = th + p' (both mod 2 pi)";
+    e.source = "B. V. Chirikov, Phys. Rep. 52, 263 (1979)";
+    e.variables = {"theta", "p"};
+    e.parameters = parameter_infos<StandardMap>();
+    e.default_ic = {1.0, 0.5};
+    e.ic_low = {0.0, -std::numbers::pi};
+    e.ic_high = {2 * std::numbers::pi, std::numbers::pi};
+    e.constant_det = true;
+    e.plot_variable = 1;
+    return e;
+  }
+  /// v(spec, field) for each parameter, in catalogue order.
+  template <class Self, class V>
+  static void visit_parameters(Self& m, V&& v) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    v(ParameterSpec{"k", -inf, inf, false, false, "1", "kick strength K (default: Greene's K_c)"}, m.k);
+  }
 };
 
 }  // namespace tapdyn::maps

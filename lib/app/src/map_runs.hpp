@@ -1,0 +1,155 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// What map sweeps and two-parameter scans share (private to lib/app): validation of the grid
+// against the catalogue, the provenance of the system, orbit tallies, and one evaluation
+// (orbit + Lyapunov) of a map from one initial condition.
+#include <charconv>
+#include <string>
+#include <vector>
+
+#include "common.hpp"
+#include "ordered_parallel.hpp"
+#include "tapdyn/analysis/lyapunov.hpp"
+#include "tapdyn/analysis/orbit.hpp"
+#include "tapdyn/app/sweep.hpp"
+#include "tapdyn/core/error.hpp"
+#include "tapdyn/core/number.hpp"
+#include "tapdyn/maps/catalogue.hpp"
+
+namespace tapdyn::app::detail {
+
+inline void append_int(std::string& out, long long v) {
+  char buf[24];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  out.append(buf, end);
+}
+
+
+inline std::vector<Assignment> sets_with(const std::vector<Assignment>& sets, const std::string& name, double v) {
+  std::vector<Assignment> out = sets;
+  out.push_back({name, v});
+  return out;
+}
+
+inline void validate_common(const std::string& system, const std::vector<Assignment>& sets,
+                     const std::vector<const ParamRange*>& params) {
+  const SystemInfo& entry = maps::find_map(system);
+  for (const ParamRange* p : params) {
+    if (!maps::has_parameter(entry, p->name)) {
+      // make_map names the known parameters.
+      (void)maps::make_map(system, std::vector<Assignment>{{p->name, p->from}});
+    }
+    for (const auto& s : sets) {
+      if (s.name == p->name) {
+        throw InvalidArgument("parameter '" + p->name + "' is both swept (--param) and fixed (--set); give one");
+      }
+    }
+    // Grid endpoints must be valid values (intervals are convex, so the whole grid is).
+    (void)maps::make_map(system, sets_with(sets, p->name, p->from));
+    (void)maps::make_map(system, sets_with(sets, p->name, p->to));
+  }
+  if (params.size() == 2 && params[0]->name == params[1]->name) {
+    throw InvalidArgument("--param and --param2 both name '" + params[0]->name + "'; scan two different parameters");
+  }
+  (void)maps::make_map(system, sets);
+}
+
+
+inline std::string join_numbers(const std::vector<double>& v) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + format_double(v[i]);
+  return s;
+}
+
+/// System, --set values, and every resolved map parameter at the grid's first point (so a
+/// sweep over a physical parameter still records the derived map parameters there).
+inline void describe_system(const std::string& system, const std::vector<Assignment>& sets,
+                     const std::vector<const ParamRange*>& swept, Provenance& p) {
+  const SystemInfo& entry = maps::find_map(system);
+  add_system_line(entry, p);
+  for (const auto& s : sets) p.add("set " + s.name, s.value);
+  std::vector<Assignment> first = sets;
+  for (const ParamRange* r : swept) first.push_back({r->name, r->from});
+  for (const auto& a : maps::parameters(maps::make_map(system, first))) {
+    bool is_swept = false;
+    for (const ParamRange* r : swept) is_swept = is_swept || r->name == a.name;
+    if (!is_swept) p.add("parameter " + a.name + (swept.empty() ? "" : " (at the grid start)"), a.value);
+  }
+}
+
+
+inline std::string shard_text(const Shard& s, long long size) {
+  return std::to_string(s.index) + "/" + std::to_string(s.count) + " (grid indices " +
+         std::to_string(s.begin(size)) + ".." + std::to_string(s.end(size) - 1) + " of " + std::to_string(size) + ")";
+}
+
+inline void status_legend(Provenance& p) {
+  p.note("status codes: 0 ok, 1 escaped, 2 non_finite, 3 not_converged; period 0: none up to max_period");
+}
+
+
+struct Tally {
+  long long orbits = 0, ok = 0, escaped = 0, non_finite = 0;
+  std::string first_failure;
+  void add(Status s, const std::string& msg) {
+    ++orbits;
+    if (s == Status::ok) ++ok;
+    else if (s == Status::escaped) ++escaped;
+    else ++non_finite;
+    if (s != Status::ok && first_failure.empty()) first_failure = msg;
+  }
+  void merge(const Tally& t) {
+    orbits += t.orbits;
+    ok += t.ok;
+    escaped += t.escaped;
+    non_finite += t.non_finite;
+    if (first_failure.empty()) first_failure = t.first_failure;
+  }
+};
+
+/// Rows of one grid position (points file and per-orbit/status table) and its tally.
+struct MapRows {
+  std::string rows, orows;
+  Tally tally;
+  void clear() {
+    rows.clear();
+    orows.clear();
+    tally = Tally{};
+  }
+};
+using Slot = OrderedSlot<MapRows>;
+
+/// An orbit and, if asked and the orbit is ok, the Lyapunov spectrum from its final state,
+/// with the combined status, message and iteration count (shared by sweeps and scans).
+template <class M>
+struct Evaluation {
+  analysis::OrbitResult<state_t<M>> orb;
+  analysis::LyapunovResult ly;
+  Status status = Status::not_run;
+  std::string message;
+  long long iterations = 0;
+};
+template <class M>
+Evaluation<M> evaluate(const M& map, const state_t<M>& x0, const analysis::OrbitOptions& orbit,
+                       const analysis::LyapunovOptions* lyap) {
+  Evaluation<M> e;
+  e.orb = analysis::orbit(map, x0, orbit);
+  e.status = e.orb.status;
+  e.message = e.orb.message;
+  e.iterations = e.orb.iterations;
+  if (e.status == Status::ok && lyap) {
+    e.ly = analysis::lyapunov_spectrum(map, e.orb.final_state, *lyap);
+    e.iterations += e.ly.iterations;
+    if (e.ly.status != Status::ok) {
+      e.status = e.ly.status;
+      e.message = "Lyapunov exponent: " + e.ly.message;
+    }
+  }
+  return e;
+}
+
+inline SweepSummary to_summary(const Tally& t) {
+  return SweepSummary{t.orbits, t.ok, t.escaped, t.non_finite, t.first_failure};
+}
+
+}  // namespace tapdyn::app::detail
