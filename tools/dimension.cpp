@@ -63,7 +63,7 @@ cli::Subcommand add_dimension(CLI::App& app) {
             Status source_status = Status::ok;
             std::string source_message;
             const auto open_outputs = [&] {
-              cli::check_outputs(f->sys);
+              cli::check_outputs(f->sys, {}, true, {{f->input, "--input"}});
               out = std::make_unique<AtomicFile>(f->sys.output);
             };
             if (!f->input.empty()) {

@@ -19,7 +19,7 @@ cli::Subcommand add_hamiltonian(CLI::App& app) {
   return {sub, [f, sub]() {
             note_given(*sub, *f);
             const auto config = hamiltonian::resolve(f->run);
-            cli::check_outputs(f->out);
+            cli::check_outputs(f->out, {}, true, {{f->run.case_file, "--case"}});
             AtomicFile out(f->out.output);
             const auto result = hamiltonian::run(config);
             hamiltonian::write_trajectory(result, Provenance{"hamiltonian", cli::command_line(), {}, {}}, out);

@@ -29,7 +29,7 @@ cli::Subcommand add_invariants(CLI::App& app) {
             auto config = hamiltonian::resolve(f->h.run);
             if (config.integrate.steps > (1LL << 40)) throw InvalidArgument("--steps too large for a 10T run");
             config.integrate.steps *= 10;
-            cli::check_outputs(f->h.out);
+            cli::check_outputs(f->h.out, {}, true, {{f->h.run.case_file, "--case"}});
             const bool to_file = f->h.out.output != "-";
             std::unique_ptr<AtomicFile> out;
             if (to_file) out = std::make_unique<AtomicFile>(f->h.out.output);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // tapdyn lyapunov: Lyapunov spectrum of a map (QR method) or of a flow (variational
 // equations, Benettin QR at a fixed interval) with standard errors.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -36,6 +37,13 @@ int run_flow_lyapunov(Flags& f, CLI::App& sub) {
     throw InvalidArgument("--time = " + format_double(o.time) + "; must be finite and > 0");
   if (!(o.interval > 0.0) || o.interval > o.time)
     throw InvalidArgument("--interval = " + format_double(o.interval) + "; must be in (0, --time]");
+  if (o.time / o.interval < static_cast<double>(o.blocks))
+    throw InvalidArgument("--interval = " + format_double(o.interval) + " with --time = " + format_double(o.time) +
+                          " gives fewer QR intervals than --blocks (" + std::to_string(o.blocks) +
+                          "); must be <= " + format_double(o.time / o.blocks));
+  if (o.time / o.interval > 1e9 || o.transient / o.interval > 1e9)
+    throw InvalidArgument("--interval = " + format_double(o.interval) + " needs more than 1e9 QR intervals for --time and "
+                          "--transient; must be >= " + format_double(std::max(o.time, o.transient) / 1e9));
   flows::validate(o, flows::dimension(flow));
   auto ics = f.sys.initial_conditions();
   if (ics.empty()) ics.push_back(e.default_ic);

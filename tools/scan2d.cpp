@@ -42,7 +42,7 @@ cli::Subcommand add_scan2d(CLI::App& app) {
             c.shard = parse_shard(f->shard, "--shard");
             c.threads = f->sys.threads;
             app::validate(c);
-            cli::check_outputs(f->sys, {f->status});
+            cli::check_outputs(f->sys, {{f->status, "--status"}});
             AtomicFile out(f->sys.output);
             std::unique_ptr<AtomicFile> status;
             if (!f->status.empty()) status = std::make_unique<AtomicFile>(f->status);

@@ -134,7 +134,7 @@ cli::Subcommand add_sweep(CLI::App& app) {
                 if (entry.variables[i] == f->plot_var) var = static_cast<int>(i);
               if (var < 0) throw InvalidArgument("--plot-var '" + f->plot_var + "' is not a variable of " + entry.name);
             }
-            cli::check_outputs(f->sys, {f->orbits});
+            cli::check_outputs(f->sys, {{f->orbits, "--orbits"}});
             AtomicFile out(f->sys.output);
             std::unique_ptr<AtomicFile> orbits;
             if (!f->orbits.empty()) orbits = std::make_unique<AtomicFile>(f->orbits);

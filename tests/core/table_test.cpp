@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "support/catch.hpp"
 #include "tapdyn/core/error.hpp"
@@ -98,12 +100,52 @@ TEST_CASE("shell_join quotes only where needed", "[unit]") {
   CHECK(shell_join(std::vector<std::string>{"a b", "it's"}) == "'a b' 'it'\\''s'");
 }
 
-TEST_CASE("AtomicFile writes devices in place instead of renaming over them", "[unit]") {
+TEST_CASE("AtomicFile refuses devices and pipes: outputs are regular files", "[unit]") {
+  // Issue 14: a FIFO blocked the run forever and a device was written into.
+  CHECK_THROWS_WITH(AtomicFile("/dev/null"), Catch::Contains("is not a regular file"));
+  CHECK_THROWS_WITH(check_writable("/dev/zero", "output file"), Catch::Contains("is not a regular file"));
+  CHECK(fs::is_character_file("/dev/null"));  // untouched
+  const fs::path d = fs::temp_directory_path() / ("tapdyn_fifo_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  const std::string fifo = (d / "pipe").string();
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  CHECK_THROWS_WITH(AtomicFile(fifo), Catch::Contains("is not a regular file"));
+  fs::remove_all(d);
+}
+
+TEST_CASE("a temporary left by a killed run is removed by the next run on the same output", "[unit]") {
+  const fs::path d = fs::temp_directory_path() / ("tapdyn_stale_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  const std::string out = (d / "x.dat").string();
+  // A pid that cannot exist (above the kernel's pid_max of 4194304) stands for a dead process.
+  const std::string stale = out + ".tmp.999999999";
+  const std::string live = out + ".tmp.1";  // pid 1 is alive: its file is not ours to remove
+  const std::string other = (d / "y.dat.tmp.999999999").string();  // another output's: left
+  for (const auto& f : {stale, live, other}) std::ofstream(f) << "partial\n";
   {
-    AtomicFile f("/dev/null");
-    f.write("# discarded\n");
-    f.commit();
+    AtomicFile a(out);
+    a.write("new\n");
+    a.commit();
   }
-  CHECK(fs::is_character_file("/dev/null"));  // still the device, not a regular file
-  CHECK_NOTHROW(check_writable("/dev/null", "output file"));
+  CHECK_FALSE(fs::exists(stale));
+  CHECK(fs::exists(live));
+  CHECK(fs::exists(other));
+  fs::remove_all(d);
+}
+
+TEST_CASE("two outputs, or an output and an input, that are one file are refused", "[unit]") {
+  const fs::path d = fs::temp_directory_path() / ("tapdyn_same_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  const std::string a = (d / "a.dat").string(), b = (d / "b.dat").string();
+  std::ofstream(a) << "1\n";
+  fs::create_hard_link(a, d / "hard.dat");
+  fs::create_symlink(a, d / "soft.dat");
+  CHECK_THROWS_WITH(check_distinct_paths({{a, "output file (-o)"}, {a, "--orbits"}}),
+                    Catch::Contains("--orbits '") && Catch::Contains("is the same file as output file (-o)"));
+  CHECK_THROWS_WITH(check_distinct_paths({{(d / "." / "b.dat").string(), "-o"}, {b, "--plot"}}), Catch::Contains("same file"));
+  CHECK_THROWS_WITH(check_distinct_paths({{(d / "hard.dat").string(), "-o"}}, {{a, "--input"}}),
+                    Catch::Contains("the input --input"));
+  CHECK_THROWS_WITH(check_distinct_paths({{(d / "soft.dat").string(), "-o"}}, {{a, "--case"}}), Catch::Contains("--case"));
+  CHECK_NOTHROW(check_distinct_paths({{a, "-o"}, {b, "--plot"}, {"-", "x"}, {"", "y"}}, {{"-", "z"}}));
+  fs::remove_all(d);
 }

@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: MIT
 // The command line as a user meets it: help, exit codes, one-line errors, no stray files.
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
 #include "support/files.hpp"
 #include "support/catch.hpp"
@@ -146,5 +150,39 @@ TEST_CASE("a write error on standard output is an error, however small the outpu
     CAPTURE(text);
     CHECK((WIFEXITED(rc) ? WEXITSTATUS(rc) : -1) == 2);
     CHECK(text.find("cannot write to standard output") != std::string::npos);
+  }
+}
+
+TEST_CASE("SIGINT and SIGTERM remove the temporary and keep the previous output", "[unit]") {
+  // Issue 14: every interrupted run left FILE.tmp.<pid> behind (49 MB after 1 s of a sweep).
+  for (int sig : {SIGINT, SIGTERM}) {
+    CAPTURE(sig);
+    TempDir d("cli_signal");
+    const std::string out = d.file("sweep.dat");
+    { std::ofstream(out) << "previous\n"; }
+    // A sweep that runs for minutes: 2e5 values of a logistic orbit of 1e4 points each.
+    const pid_t pid = ::fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) {
+      ::execl(TAPDYN_EXE, TAPDYN_EXE, "sweep", "--system", "logistic", "--param", "r=3.6:4:200000", "--record",
+              "10000", "--threads", "1", "-o", out.c_str(), static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    // Wait until the run has opened its temporary (it is then computing).
+    bool started = false;
+    for (int i = 0; i < 500 && !started; ++i) {
+      for (const auto& e : fs::directory_iterator(d.path))
+        if (e.path().filename().string().rfind("sweep.dat.tmp.", 0) == 0) started = true;
+      if (!started) ::usleep(10000);
+    }
+    REQUIRE(started);
+    ::kill(pid, sig);
+    int status = 0;
+    REQUIRE(::waitpid(pid, &status, 0) == pid);
+    CHECK(WIFSIGNALED(status));  // the shell reports 128 + sig (130, 143)
+    CHECK(WTERMSIG(status) == sig);
+    CHECK(tapdyn::testing::slurp(out) == "previous\n");
+    for (const auto& e : fs::directory_iterator(d.path))
+      CHECK(e.path().filename().string() == "sweep.dat");
   }
 }

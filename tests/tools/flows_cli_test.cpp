@@ -115,6 +115,12 @@ TEST_CASE("poincare bad input: one line, exit 2, no file", "[unit]") {
       {"poincare --system lorenz --plane z=27 --axes x,w", "--axes"},
       {"poincare --system duffing --strobe 0 --henon", "--henon locates crossings of a --plane section"},
       {"sweep --system henon --param a=1:1.4:3 --henon", "--henon applies to flows"},
+      // Issue 14: accepted before, although outside the documented range or never finishing.
+      {"poincare --system duffing --strobe 7", "--strobe = 7; must be a forcing phase in [0, 2 pi)"},
+      {"poincare --system duffing --strobe -1", "--strobe = -1"},
+      {"poincare --system lorenz --plane z=27 --crossings 5 --max-dt 1e-320", "needs more than 1e12 steps"},
+      {"lyapunov --system lorenz --time 10 --interval 10", "fewer QR intervals than --blocks"},
+      {"lyapunov --system lorenz --time 10 --transient 1 --interval 1e-200", "more than 1e9 QR intervals"},
   };
   for (const auto& c : cases) {
     CAPTURE(c.args);
@@ -292,4 +298,13 @@ TEST_CASE("sweep on a flow: byte-identical for 1 and 2 threads", "[unit]") {
   const auto bad3 = run_tapdyn("sweep --system rossler --param q=2:6:3 --plane x=0");
   CHECK(bad3.status == 2);
   CHECK(bad3.err.find("unknown parameter 'q'") != std::string::npos);
+}
+
+TEST_CASE("a flow orbit that blows up in finite time ends as escaped, not in a hang", "[unit]") {
+  // Issue 14: the flow Lyapunov code had no escape check inside an interval and spun forever
+  // on this orbit (poincare reports it escaped at t = 0.176).
+  const auto r = run_tapdyn("lyapunov --system duffing --set beta=-1 --ic 10,10 --time 10 --transient 0 --blocks 5");
+  CAPTURE(r.out, r.err);
+  CHECK(r.status == 1);
+  CHECK(r.out.find("status escaped") != std::string::npos);
 }

@@ -119,7 +119,9 @@ FlowSweepSummary run_flow_sweep(const FlowSweepConfig& c, Provenance p, AtomicFi
   p.note("rows: every crossing recorded (after the transient) of every orbit, including orbits short of crossings;");
   p.note("crossing counts crossings from the start of the orbit, transient included; each orbit starts at t = 0");
   out.write(table_header(p, flow_sweep_columns(c)));
+  if (!c.shard.whole()) out.start_digest();  // merge verifies the rows against the last line
   out.write(body);
+  out.finish_digest();
   return sum;
 }
 

@@ -112,6 +112,11 @@ SweepSummary run_scan2d(const ScanConfig& c, Provenance base, AtomicFile& out, A
   base.note("rows: one per grid cell whose orbit has status ok (others: see the status file); blank line between outer values");
   out.write(table_header(base, scan_columns(c)));
   if (status) status->write(table_header(base, {c.param.name, c.param2.name, "status", "period", "iterations"}));
+  // A shard's body ends in a line with its row count and hash, which merge verifies.
+  if (!c.shard.whole()) {
+    out.start_digest();
+    if (status) status->start_digest();
+  }
   const AnyMap proto = maps::make_map(c.system, c.sets);
   const Tally t = std::visit(
       [&](const auto& m) {
@@ -119,6 +124,8 @@ SweepSummary run_scan2d(const ScanConfig& c, Provenance base, AtomicFile& out, A
         return scan_typed<M>(c, entry, out, status);
       },
       proto);
+  out.finish_digest();
+  if (status) status->finish_digest();
   return to_summary(t);
 }
 

@@ -214,6 +214,11 @@ SweepSummary run_sweep(const SweepConfig& c, Provenance base, AtomicFile& points
   base.note("rows: one per recorded point of every orbit with status ok; n counts map iterations");
   points.write(table_header(base, sweep_columns(c)));
   if (orbits) orbits->write(table_header(base, orbit_columns(c.param.name, entry)));
+  // A shard's body ends in a line with its row count and hash, which merge verifies.
+  if (!c.shard.whole()) {
+    points.start_digest();
+    if (orbits) orbits->start_digest();
+  }
   const AnyMap proto = maps::make_map(c.system, c.sets);
   const Tally t = std::visit(
       [&](const auto& m) {
@@ -221,6 +226,8 @@ SweepSummary run_sweep(const SweepConfig& c, Provenance base, AtomicFile& points
         return sweep_typed<M>(c, entry, points, orbits, show_progress);
       },
       proto);
+  points.finish_digest();
+  if (orbits) orbits->finish_digest();
   return to_summary(t);
 }
 

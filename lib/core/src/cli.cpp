@@ -92,6 +92,7 @@ int run_main(CLI::App& app, std::vector<Subcommand>& subs, int argc, char** argv
     if (!s.app->parsed()) continue;
     const std::string name = prog + " " + s.app->get_name();
     try {
+      install_signal_cleanup();  // an interrupted run removes its temporary files
       const int rc = s.run();
       // A write error on standard output (a full disk, a closed pipe, /dev/full) is an error
       // of the run, even when the output was small enough to sit in the stream's buffer.
@@ -169,13 +170,18 @@ void add_thread_flag(CLI::App& app, SystemFlags& f) {
       ->type_name("N");
 }
 
-void check_outputs(const SystemFlags& f, std::initializer_list<std::string> extra_outputs, bool plot_reads_output) {
+void check_outputs(const SystemFlags& f, std::initializer_list<NamedPath> extra_outputs, bool plot_reads_output,
+                   std::initializer_list<NamedPath> inputs) {
   if (plot_reads_output && !f.plot.empty() && f.output == "-") {
     throw InvalidArgument("--plot needs -o FILE: the picture is drawn from the data file");
   }
   check_writable(f.output, "output file");
   for (const auto& e : extra_outputs)
-    if (!e.empty()) check_writable(e, "output file");
+    if (!e.path.empty()) check_writable(e.path, e.what);
+  std::vector<NamedPath> outs{{f.output, "output file (-o)"}};
+  for (const auto& e : extra_outputs) outs.push_back(e);
+  if (!f.plot.empty()) outs.push_back({f.plot, "plot file (--plot)"});
+  check_distinct_paths(outs, std::vector<NamedPath>(inputs));
   if (!f.plot.empty()) {
     check_writable(f.plot, "plot file");
     require_gnuplot();

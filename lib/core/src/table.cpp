@@ -5,7 +5,13 @@
 #include <linux/fs.h>
 #include <unistd.h>
 
+#include <signal.h>
+#include <sys/stat.h>
+
+#include <array>
+#include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -68,22 +74,90 @@ std::string shell_join(int argc, const char* const* argv) {
   return shell_join(args);
 }
 
+namespace {
+
+/// The temporaries of the AtomicFiles alive in this process, for the signal handler: a fixed
+/// table of atomic pointers (lock-free, so reading it is async-signal-safe).
+constexpr std::size_t max_live_temporaries = 256;
+std::array<std::atomic<const char*>, max_live_temporaries> g_temporaries{};
+
+void register_temporary(const char* path) {
+  for (auto& slot : g_temporaries) {
+    const char* expected = nullptr;
+    if (slot.compare_exchange_strong(expected, path)) return;
+  }
+  // More than 256 open outputs: the extra ones are not removed on a signal (never seen).
+}
+
+void unregister_temporary(const char* path) {
+  for (auto& slot : g_temporaries) {
+    const char* expected = path;
+    if (slot.compare_exchange_strong(expected, nullptr)) return;
+  }
+}
+
+extern "C" void remove_temporaries_and_die(int sig) {
+  for (auto& slot : g_temporaries) {
+    const char* p = slot.load();
+    if (p != nullptr) ::unlink(p);  // async-signal-safe
+  }
+  // Die of the same signal (the shell then reports 128 + sig: 130 for SIGINT, 143 for SIGTERM).
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
+/// Removes `FILE.tmp.<pid>` files beside `path` whose process no longer exists (a run killed
+/// by SIGKILL or a power cut), so the next run writing the same output cleans them up.
+void remove_stale_temporaries(const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path p(path);
+  const std::string prefix = p.filename().string() + ".tmp.";
+  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string digits = name.substr(prefix.size());
+    if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9) continue;
+    const auto pid = static_cast<pid_t>(std::stol(digits));
+    if (pid == ::getpid()) continue;
+    if (::kill(pid, 0) == -1 && errno == ESRCH) {
+      std::error_code rm;
+      fs::remove(it->path(), rm);
+    }
+  }
+}
+
+}  // namespace
+
+void install_signal_cleanup() {
+  struct sigaction sa {};
+  sa.sa_handler = remove_temporaries_and_die;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESETHAND;
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(sig, &sa, nullptr);
+}
+
+void check_regular_output(const std::string& path, std::string_view what) {
+  if (path == "-") return;
+  std::error_code ec;
+  const auto st = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st) &&
+      !std::filesystem::is_directory(st))
+    throw IoError(std::string(what) + " '" + path +
+                  "' is not a regular file (a device, pipe or socket); give a file name, or '-' for stdout");
+}
+
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   if (is_stdout()) {
     file_ = stdout;
     return;
   }
   if (path_.empty()) throw IoError("output path is empty; give a file name or '-' for stdout");
-  std::error_code ec;
-  const auto st = std::filesystem::status(path_, ec);
-  if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
-    // A device or pipe (/dev/null, a FIFO): write to it directly. Renaming a temporary over
-    // it would replace the device node with a plain file.
-    direct_ = true;
-    file_ = std::fopen(path_.c_str(), "wb");
-    if (!file_) throw IoError("cannot write output file '" + path_ + "': " + std::strerror(errno));
-    return;
-  }
+  // A FIFO would block the run and a device would be written into (or, renamed over, replaced
+  // by a plain file): only regular files are outputs.
+  check_regular_output(path_, "output file");
+  remove_stale_temporaries(path_);
   tmp_ = path_ + ".tmp." + std::to_string(::getpid());
   constexpr std::size_t buffer_size = std::size_t{1} << 20;
   buffer_ = std::make_unique_for_overwrite<char[]>(buffer_size);  // before fopen: nothing to leak if it throws
@@ -91,6 +165,7 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   if (!file_) {
     throw IoError("cannot write output file '" + path_ + "': " + std::strerror(errno));
   }
+  register_temporary(tmp_.c_str());
   // A 1 MiB buffer: with stdio's default 4 KiB a 13 MB sweep file took 3249 write(2) calls
   // (the hand-written baseline 27), a serial cost inside the sweep's writer. glibc ignores
   // the size unless the buffer is given.
@@ -101,8 +176,62 @@ AtomicFile::~AtomicFile() {
   if (!done_) discard();
 }
 
+std::uint64_t fnv1a(std::string_view bytes, std::uint64_t h) {
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+std::string shard_check_line(long long rows, std::uint64_t hash) {
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  return "# shard check: rows = " + std::to_string(rows) + ", fnv1a64 = " + hex + "\n";
+}
+
+bool parse_shard_check_line(std::string_view line, long long& rows, std::uint64_t& hash) {
+  if (!line.empty() && line.back() == '\n') line.remove_suffix(1);
+  const std::string s(line);
+  long long r = 0;
+  unsigned long long h = 0;
+  int used = 0;
+  // Exactly 16 hex digits: a line cut inside the hash is not a check line.
+  if (std::sscanf(s.c_str(), "# shard check: rows = %lld, fnv1a64 = %16llx%n", &r, &h, &used) != 2 ||
+      used != static_cast<int>(s.size()) || r < 0 || s.size() < 16 ||
+      s.find_first_not_of("0123456789abcdef", s.size() - 16) != std::string::npos || s[s.size() - 17] != ' ')
+    return false;
+  rows = r;
+  hash = h;
+  return true;
+}
+
+void AtomicFile::start_digest() {
+  digest_ = true;
+  line_has_text_ = false;
+  digest_rows_ = 0;
+  digest_hash_ = fnv1a_offset;
+}
+
+void AtomicFile::finish_digest() {
+  if (!digest_) return;
+  digest_ = false;
+  write(shard_check_line(digest_rows_ + (line_has_text_ ? 1 : 0), digest_hash_));
+}
+
 void AtomicFile::write(std::string_view bytes) {
   TAPDYN_ASSERT(file_ != nullptr && !done_);
+  if (digest_) {
+    digest_hash_ = fnv1a(bytes, digest_hash_);
+    for (char c : bytes) {
+      if (c == '\n') {
+        if (line_has_text_) ++digest_rows_;
+        line_has_text_ = false;
+      } else {
+        line_has_text_ = true;
+      }
+    }
+  }
   if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) {
     const std::string reason = std::strerror(errno);
     discard();
@@ -139,21 +268,16 @@ void AtomicFile::commit() {
     std::fflush(stdout);
     return;
   }
-  if (direct_) {
-    const bool flushed = std::fflush(file_) == 0;
-    const bool closed = std::fclose(file_) == 0;
-    file_ = nullptr;
-    if (!flushed || !closed) throw IoError("write to '" + path_ + "' failed: " + std::strerror(errno));
-    return;
-  }
   // No fsync: the rename alone makes FILE appear whole or not at all to every reader, and
   // an interrupted or failed run leaves no FILE. Without it a power loss can leave FILE
   // empty or partial; an fsync would prevent that for ~35 ms per 13 MB (docs/performance.md).
   const bool ok = std::fflush(file_) == 0;
   const int close_rc = std::fclose(file_);
   file_ = nullptr;
-  if (!ok || close_rc != 0 || !replace(tmp_, path_)) {
-    const std::string reason = std::strerror(errno);
+  const bool replaced = ok && close_rc == 0 && replace(tmp_, path_);
+  const std::string reason = std::strerror(errno);
+  unregister_temporary(tmp_.c_str());
+  if (!replaced) {
     std::remove(tmp_.c_str());
     throw IoError("cannot finish output file '" + path_ + "': " + reason);
   }
@@ -164,7 +288,8 @@ void AtomicFile::discard() {
   if (is_stdout() || !file_) return;
   std::fclose(file_);
   file_ = nullptr;
-  if (!direct_) std::remove(tmp_.c_str());
+  std::remove(tmp_.c_str());
+  unregister_temporary(tmp_.c_str());
 }
 
 void check_writable(const std::string& path, std::string_view what) {
@@ -179,12 +304,51 @@ void check_writable(const std::string& path, std::string_view what) {
   if (!fs::is_directory(dir, ec)) {
     throw IoError(std::string(what) + " '" + path + "': directory '" + dir.string() + "' does not exist");
   }
-  if (fs::exists(p, ec) && !fs::is_regular_file(p, ec) && !fs::is_directory(p, ec)) return;  // device or pipe
+  check_regular_output(path, what);
   if (fs::is_directory(p, ec)) {
     throw IoError(std::string(what) + " '" + path + "' is a directory; give a file name");
   }
   if (::access(dir.c_str(), W_OK) != 0) {
     throw IoError(std::string(what) + " '" + path + "': directory '" + dir.string() + "' is not writable");
+  }
+}
+
+void check_distinct_paths(const std::vector<NamedPath>& outputs, const std::vector<NamedPath>& inputs) {
+  namespace fs = std::filesystem;
+  struct Key {
+    std::string path;   // absolute, lexically normal
+    bool has_id = false;
+    dev_t dev = 0;
+    ino_t ino = 0;
+  };
+  auto key = [](const std::string& p) {
+    Key k;
+    std::error_code ec;
+    k.path = fs::absolute(fs::path(p), ec).lexically_normal().string();
+    struct stat st {};
+    if (::stat(p.c_str(), &st) == 0) {
+      k.has_id = true;
+      k.dev = st.st_dev;
+      k.ino = st.st_ino;
+    }
+    return k;
+  };
+  auto same = [](const Key& a, const Key& b) {
+    return a.path == b.path || (a.has_id && b.has_id && a.dev == b.dev && a.ino == b.ino);
+  };
+  std::vector<std::pair<Key, const NamedPath*>> seen;
+  for (const auto& in : inputs)
+    if (!in.path.empty() && in.path != "-") seen.emplace_back(key(in.path), &in);
+  const std::size_t n_inputs = seen.size();
+  for (const auto& out : outputs) {
+    if (out.path.empty() || out.path == "-") continue;
+    const Key k = key(out.path);
+    for (std::size_t i = 0; i < seen.size(); ++i)
+      if (same(k, seen[i].first))
+        throw IoError(out.what + " '" + out.path + "' is the same file as " +
+                      (i < n_inputs ? "the input " : "") + seen[i].second->what + " '" + seen[i].second->path +
+                      "'; give different names");
+    seen.emplace_back(k, &out);
   }
 }
 

@@ -15,16 +15,9 @@ namespace tapdyn::flows {
 
 namespace {
 
-template <std::size_t... I>
-std::vector<const SystemInfo*> register_all(std::index_sequence<I...>) {
-  std::vector<const SystemInfo*> out;
-  (out.push_back(&SystemRegistry::instance().add(std::variant_alternative_t<I, AnyFlow>::describe())), ...);
-  return out;
-}
 
 const std::vector<const SystemInfo*>& storage() {
-  static const std::vector<const SystemInfo*> e =
-      register_all(std::make_index_sequence<std::variant_size_v<AnyFlow>>{});
+  static const std::vector<const SystemInfo*> e = register_alternatives<AnyFlow>();
   return e;
 }
 
@@ -220,7 +213,8 @@ void validate(const SectionRequest& r, const AnyFlow& f) {
       throw InvalidArgument("plane normal must be finite and non-zero");
   }
   if (r.strobe_phase) {
-    if (!std::isfinite(*r.strobe_phase)) throw InvalidArgument("--strobe = " + format_double(*r.strobe_phase) + "; must be finite");
+    if (!(*r.strobe_phase >= 0.0 && *r.strobe_phase < 2.0 * std::numbers::pi))
+      throw InvalidArgument("--strobe = " + format_double(*r.strobe_phase) + "; must be a forcing phase in [0, 2 pi) (rad)");
     (void)forcing_period(f);
   }
   if (r.strobe_phase && r.options.henon)
@@ -229,6 +223,14 @@ void validate(const SectionRequest& r, const AnyFlow& f) {
   if (r.transient < 0) throw InvalidArgument("--transient = " + std::to_string(r.transient) + "; must be >= 0");
   if (!(r.time_limit > 0.0) || !std::isfinite(r.time_limit))
     throw InvalidArgument("--time = " + format_double(r.time_limit) + "; must be finite and > 0");
+  // Work bound: a step cap so small that --time needs more than 1e12 steps never finishes
+  // (--max-dt 1e-320 ran forever in denormal steps; issue 14).
+  constexpr double max_steps = 1e12;
+  const double cap = r.options.integrator.max_dt;
+  if (cap > 0.0 && r.time_limit / cap > max_steps)
+    throw InvalidArgument("--max-dt = " + format_double(cap) + " with --time = " + format_double(r.time_limit) +
+                          " needs more than 1e12 steps; must be >= " + format_double(r.time_limit / max_steps) +
+                          " (or 0: no cap)");
   SectionOptions o = r.options;
   o.max_time = 1.0;
   validate(o);

@@ -55,6 +55,12 @@ void validate(const FlowLyapunovOptions& o, int dimension) {
   require(o.exponents >= 0 && o.exponents <= dimension, "FlowLyapunovOptions", "exponents", o.exponents,
           ("in [0, " + std::to_string(dimension) + "]").c_str());
   require(o.blocks >= 2, "FlowLyapunovOptions", "blocks", o.blocks, ">= 2");
+  // Each block needs at least one QR interval, and the run is bounded (issue 14: --interval 10
+  // with --time 10 ran 20 intervals, 200 time units, and reported 10; --interval 1e-200 gave NaN).
+  require(o.time / o.interval >= o.blocks, "FlowLyapunovOptions", "interval", o.interval,
+          ("<= time / blocks = " + format_double(o.time / o.blocks)).c_str());
+  require(o.time / o.interval <= 1e9 && (o.transient / o.interval) <= 1e9, "FlowLyapunovOptions", "interval", o.interval,
+          ">= time / 1e9 and >= transient / 1e9 (at most 1e9 QR intervals)");
   require(o.escape_radius > 0.0, "FlowLyapunovOptions", "escape_radius", o.escape_radius, "> 0");
 }
 

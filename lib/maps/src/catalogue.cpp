@@ -15,16 +15,9 @@ namespace {
 template <class M>
 concept has_physical = requires(typename M::Physical p) { M::from_physical(p); };
 
-template <std::size_t... I>
-std::vector<const SystemInfo*> register_all(std::index_sequence<I...>) {
-  std::vector<const SystemInfo*> out;
-  (out.push_back(&SystemRegistry::instance().add(std::variant_alternative_t<I, AnyMap>::describe())), ...);
-  return out;
-}
 
 const std::vector<const SystemInfo*>& entries() {
-  static const std::vector<const SystemInfo*> e =
-      register_all(std::make_index_sequence<std::variant_size_v<AnyMap>>{});
+  static const std::vector<const SystemInfo*> e = register_alternatives<AnyMap>();
   return e;
 }
 

@@ -12,6 +12,7 @@
 
 #include "tapdyn/core/number.hpp"
 #include "tapdyn/core/spec.hpp"
+#include "tapdyn/core/table.hpp"
 
 namespace tapdyn::cli {
 
@@ -79,10 +80,12 @@ void add_output_flags(CLI::App& app, SystemFlags& f, const std::string& what);
 void add_thread_flag(CLI::App& app, SystemFlags& f);
 
 /// Fails (InvalidArgument) if --plot is given with output to stdout (when the picture is
-/// drawn from the data file), checks that the outputs are writable and, with --plot, that
-/// gnuplot is there: all before computing.
-void check_outputs(const SystemFlags& f, std::initializer_list<std::string> extra_outputs = {},
-                   bool plot_reads_output = true);
+/// drawn from the data file), checks that the outputs are writable regular files, that no two
+/// of them and no output and input (`inputs`: e.g. {case file, "--case"}) are the same file,
+/// and, with --plot, that gnuplot is there: all before computing. `extra_outputs` are
+/// {path, flag} pairs such as {orbits, "--orbits"}.
+void check_outputs(const SystemFlags& f, std::initializer_list<NamedPath> extra_outputs = {},
+                   bool plot_reads_output = true, std::initializer_list<NamedPath> inputs = {});
 
 /// One line "tapdyn <tool>: <message>" on stderr.
 void inform(const std::string& tool, const std::string& message);

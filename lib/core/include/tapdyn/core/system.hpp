@@ -10,6 +10,8 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <variant>
 #include <vector>
 
 #include "tapdyn/core/spec.hpp"
@@ -71,21 +73,21 @@ std::string_view to_string(SystemKind k);
 /// The descriptor of one system: what it is, where it comes from, its variables and
 /// parameters with units, and the defaults the command line uses.
 struct SystemInfo {
-  std::string name;                       ///< catalogue name, e.g. "com-map"
+  std::string name{};                     ///< catalogue name, e.g. "com-map"
   SystemKind kind = SystemKind::map;
-  std::string description;                ///< one line: what it models and the formula
-  std::string source;                     ///< reference
-  std::vector<std::string> variables;     ///< state variable names
-  std::vector<ParameterInfo> parameters;  ///< the system's own fields
+  std::string description{};              ///< one line: what it models and the formula
+  std::string source{};                   ///< reference
+  std::vector<std::string> variables{};   ///< state variable names
+  std::vector<ParameterInfo> parameters{};  ///< the system's own fields
   /// Alternative physical parameters that determine the fields (com-map); giving any of
   /// them converts all of them (defaults for the rest).
-  std::vector<ParameterInfo> physical;
-  std::vector<double> default_ic;         ///< initial condition used when none is given
-  std::vector<double> ic_low, ic_high;    ///< box for random initial conditions (maps)
+  std::vector<ParameterInfo> physical{};
+  std::vector<double> default_ic{};       ///< initial condition used when none is given
+  std::vector<double> ic_low{}, ic_high{};  ///< box for random initial conditions (maps)
   bool constant_det = false;              ///< maps: det J is constant, λ1 + … + λd = ln|det J|
   int plot_variable = 0;                  ///< maps: index of the variable drawn in orbit diagrams
   bool forced = false;                    ///< flows: periodically forced (period 2π/ω)
-  std::string divergence;                 ///< flows: div f if constant ("" otherwise)
+  std::string divergence{};               ///< flows: div f if constant ("" otherwise)
   std::string origin = "built-in";        ///< "built-in", or the file a run-time system came from
 
   /// The own or physical parameter called `name`, or nullptr.
@@ -128,6 +130,17 @@ class SystemRegistry {
   struct Impl;
   std::shared_ptr<Impl> impl() const;
 };
+
+/// Registers `describe()` of every alternative of the std::variant `Variant` (a module's
+/// built-in systems, e.g. maps::AnyMap), in order; returns the stored entries in that order.
+template <class Variant>
+std::vector<const SystemInfo*> register_alternatives() {
+  return []<std::size_t... I>(std::index_sequence<I...>) {
+    std::vector<const SystemInfo*> out;
+    (out.push_back(&SystemRegistry::instance().add(std::variant_alternative_t<I, Variant>::describe())), ...);
+    return out;
+  }(std::make_index_sequence<std::variant_size_v<Variant>>{});
+}
 
 /// The name in `known` nearest to `word` by edit distance when it is close (at most a third
 /// of its letters off), else "". For "did you mean" hints.

@@ -3,6 +3,7 @@
 /// Data files: a `#` provenance block, a `#` line of column names, then rows of
 /// whitespace-separated numbers, written atomically (temporary file + rename).
 /// The format is described in docs/formats.md.
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -35,8 +36,10 @@ std::string shell_join(const std::vector<std::string>& args);
 /// written to `<path>.tmp.<pid>` in the same directory and renamed, so an interrupted
 /// run never leaves a partial file. Path "-" writes to stdout (no temporary).
 /// The temporary is opened in the constructor, so an unwritable path fails before any
-/// computation starts (IoError naming the path and the system's reason). An existing
-/// device or pipe (e.g. /dev/null) is written in place.
+/// computation starts (IoError naming the path and the system's reason). Only regular files
+/// are outputs: an existing device, pipe or socket is refused. Temporaries are removed by
+/// discard(), the destructor, and on SIGINT/SIGTERM/SIGHUP once install_signal_cleanup() ran;
+/// one left by a killed process (SIGKILL) is removed by the next AtomicFile for the same path.
 class AtomicFile {
  public:
   explicit AtomicFile(std::string path);
@@ -52,14 +55,51 @@ class AtomicFile {
   const std::string& path() const { return path_; }
   bool is_stdout() const { return path_ == "-"; }
 
+  /// Starts counting the non-blank lines and the FNV-1a hash of everything written from now
+  /// on (the body of a shard file), for finish_digest().
+  void start_digest();
+  /// Stops the digest and writes its line, shard_check_line(rows, hash), as the last line.
+  void finish_digest();
+
  private:
   std::string path_;
   std::string tmp_;
   std::FILE* file_ = nullptr;
   std::unique_ptr<char[]> buffer_;  ///< stdio buffer of the temporary (glibc ignores a size without one)
   bool done_ = false;
-  bool direct_ = false;  ///< existing device or pipe: written in place, never renamed over
+  bool digest_ = false;          ///< counting rows and hashing (start_digest)
+  bool line_has_text_ = false;   ///< the current line has a character other than '\n'
+  long long digest_rows_ = 0;
+  std::uint64_t digest_hash_ = 0;
 };
+
+/// Installs handlers for SIGINT, SIGTERM and SIGHUP that remove the temporaries of every live
+/// AtomicFile and then let the signal end the process (exit status 128 + signal). Called once
+/// by the command line's main.
+void install_signal_cleanup();
+
+/// Throws IoError unless `path` is "-", does not exist, is a directory (reported by the
+/// caller) or is a regular file: outputs are never devices, pipes or sockets.
+void check_regular_output(const std::string& path, std::string_view what);
+
+/// A path with what it is to the user (the flag or key that named it), for messages.
+struct NamedPath {
+  std::string path;
+  std::string what;  ///< e.g. "output file (-o)", "--input", "case file"
+};
+/// Throws IoError if two outputs, or an output and an input, are the same file: the same
+/// absolute path, or the same device and inode (hard links, symlinks, "./x" and "x").
+/// Empty paths and "-" are skipped.
+void check_distinct_paths(const std::vector<NamedPath>& outputs, const std::vector<NamedPath>& inputs = {});
+
+/// FNV-1a, 64 bits (Fowler, Noll, Vo): `h` is the running hash (start with fnv1a_offset).
+inline constexpr std::uint64_t fnv1a_offset = 0xcbf29ce484222325ULL;
+std::uint64_t fnv1a(std::string_view bytes, std::uint64_t h = fnv1a_offset);
+/// "# shard check: rows = N, fnv1a64 = HEX\n": the last line of a shard file, so that merge can
+/// tell a complete shard from a truncated or edited one.
+std::string shard_check_line(long long rows, std::uint64_t hash);
+/// Parses a shard_check_line (without or with its '\n'); false if `line` is not one.
+bool parse_shard_check_line(std::string_view line, long long& rows, std::uint64_t& hash);
 
 /// Checks that `path` could be created (its directory exists and is writable) without
 /// creating it; throws IoError otherwise. "-" is always fine.

@@ -140,6 +140,9 @@ class Stepper {
   /// the state became non-finite.
   bool step() {
     auto sys = dynamic_system(f_);
+    // A step bound below the resolution of t (e.g. --max-dt 1e-320) can never advance time:
+    // refuse the step instead of trying it forever (issue 14).
+    if (o_.max_dt > 0.0 && t_ + o_.max_dt == t_) return false;
     if (o_.method == Method::dopri5) {
       if (o_.max_dt > 0.0 && dense_.current_time_step() > o_.max_dt)
         dense_.initialize(dense_.current_state(), dense_.current_time(), o_.max_dt);
@@ -190,23 +193,54 @@ class Stepper {
   Controlled controlled_;
 };
 
-/// Integrates the odeint system `sys` on VectorXd from (x, t0) to t1 (adaptive).
-template <class System>
-void integrate_dynamic(System&& sys, Vec& x, double t0, double t1, const IntegratorOptions& o) {
-  const double dt = std::min(o.initial_dt, t1 - t0);
-  if (o.method == Method::dopri5) {
-    ode::integrate_adaptive(ode::make_controlled(o.atol, o.rtol, Dopri{}), sys, x, t0, t1, dt);
-  } else {
-    ode::integrate_adaptive(ode::make_controlled(o.atol, o.rtol, Rkf78{}), sys, x, t0, t1, dt);
-  }
+/// How an integration over [t0, t1] ended.
+enum class IntegrationStop {
+  reached,     ///< at t1
+  non_finite,  ///< the state became NaN or infinite
+  escaped,     ///< the guard said the state left its allowed region
+  stalled,     ///< the step no longer advances time (it underflowed) or 500 trial steps failed
+};
+
+/// Integrates the odeint system `sys` on VectorXd from (x, t0) to t1 with the controlled
+/// stepper of `o.method`. This is odeint's integrate_adaptive loop for controlled steppers
+/// (same steps, same numbers) with three checks after every accepted step, so that a
+/// solution blowing up in finite time or a step that underflows ends the run instead of
+/// spinning forever (issue 14): a non-finite state, `escaped(x)` (a guard, e.g. an escape
+/// radius on the state part of x), and a step that no longer advances t.
+template <class System, class Guard>
+IntegrationStop integrate_dynamic(System&& sys, Vec& x, double t0, double t1, const IntegratorOptions& o, Guard&& escaped) {
+  const auto run = [&](auto stepper) {
+    double t = t0, dt = std::min(o.initial_dt, t1 - t0);
+    while (ode::detail::less_with_sign(t, t1, dt)) {
+      if (ode::detail::less_with_sign(t1, static_cast<double>(t + dt), dt)) dt = t1 - t;
+      if (t + dt == t) return IntegrationStop::stalled;  // either direction: dt may be negative
+      int failures = 0;
+      while (stepper.try_step(sys, x, t, dt) == ode::fail) {
+        if (++failures >= 500 || t + dt == t) return IntegrationStop::stalled;
+      }
+      if (!x.allFinite()) return IntegrationStop::non_finite;
+      if (escaped(x)) return IntegrationStop::escaped;
+    }
+    return IntegrationStop::reached;
+  };
+  if (o.method == Method::dopri5) return run(ode::make_controlled(o.atol, o.rtol, Dopri{}));
+  return run(ode::make_controlled(o.atol, o.rtol, Rkf78{}));
 }
 
-/// Integrates the field f from (x, t0) to t1 with the chosen method (adaptive).
+/// The same without a guard.
+template <class System>
+IntegrationStop integrate_dynamic(System&& sys, Vec& x, double t0, double t1, const IntegratorOptions& o) {
+  return integrate_dynamic(std::forward<System>(sys), x, t0, t1, o, [](const Vec&) { return false; });
+}
+
+/// Integrates the field f from (x, t0) to t1 with the chosen method (adaptive); see
+/// integrate_dynamic for how it may end early.
 template <vector_field F>
-void integrate_to(const F& f, state_t<F>& x, double t0, double t1, const IntegratorOptions& o) {
+IntegrationStop integrate_to(const F& f, state_t<F>& x, double t0, double t1, const IntegratorOptions& o) {
   Vec y = x;
-  integrate_dynamic(dynamic_system(f), y, t0, t1, o);
+  const IntegrationStop stop = integrate_dynamic(dynamic_system(f), y, t0, t1, o);
   x = y;
+  return stop;
 }
 
 }  // namespace detail

@@ -86,13 +86,21 @@ FlowLyapunovResult flow_lyapunov_spectrum(const F& f, const state_t<F>& x0, cons
   Eigen::HouseholderQR<Frame> qr;
   double t = 0.0;
   for (long long n = 0; n < n_transient + n_avg; ++n) {
-    detail::integrate_dynamic(variational, y, t, t + o.interval, o.integrator);
+    // The guard stops inside the interval when the orbit escapes (a solution blowing up in
+    // finite time never reaches the interval's end).
+    const auto stop = detail::integrate_dynamic(variational, y, t, t + o.interval, o.integrator, [&](const Augmented& v) {
+      return v.head(d).cwiseAbs().maxCoeff() > o.escape_radius;
+    });
     t += o.interval;
     ++r.reorthonormalisations;
-    if (!y.allFinite() || y.head(d).cwiseAbs().maxCoeff() > o.escape_radius) {
-      r.status = y.allFinite() ? Status::escaped : Status::non_finite;
-      r.message = std::string(r.status == Status::escaped ? "orbit escaped" : "state became non-finite") +
-                  " at t = " + std::to_string(t);
+    if (stop != detail::IntegrationStop::reached || !y.allFinite() || y.head(d).cwiseAbs().maxCoeff() > o.escape_radius) {
+      r.status = stop == detail::IntegrationStop::stalled ? Status::not_converged
+                 : (y.allFinite() && stop != detail::IntegrationStop::non_finite) ? Status::escaped
+                                                                                 : Status::non_finite;
+      r.message = std::string(r.status == Status::escaped        ? "orbit escaped"
+                              : r.status == Status::not_converged ? "the integrator step underflowed (no progress in time)"
+                                                                  : "state became non-finite") +
+                  " in the interval ending at t = " + std::to_string(t);
       return r;
     }
     Eigen::Map<Frame> phi(y.data() + d);

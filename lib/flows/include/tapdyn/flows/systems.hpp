@@ -31,17 +31,11 @@ struct Lorenz {
 
   /// Catalogue entry (tapdyn::SystemInfo); the flow is registered by its place in flows::AnyFlow.
   static SystemInfo describe() {
-    SystemInfo e;
-    e.name = "lorenz";
-    e.kind = SystemKind::flow;
-    e.description = "Lorenz flow x' = sigma (y - x), y' = x (rho - z) - y, z' = x y - beta z";
-    e.source = "E. N. Lorenz, J. Atmos. Sci. 20, 130 (1963)";
-    e.variables = {"x", "y", "z"};
-    e.parameters = parameter_infos<Lorenz>();
-    e.default_ic = {1.0, 1.0, 1.0};
-    e.forced = false;
-    e.divergence = "-(sigma + 1 + beta)";
-    return e;
+    return {.name = "lorenz", .kind = SystemKind::flow,
+            .description = "Lorenz flow x' = sigma (y - x), y' = x (rho - z) - y, z' = x y - beta z",
+            .source = "E. N. Lorenz, J. Atmos. Sci. 20, 130 (1963)", .variables = {"x", "y", "z"},
+            .parameters = parameter_infos<Lorenz>(), .default_ic = {1.0, 1.0, 1.0},
+            .divergence = "-(sigma + 1 + beta)"};
   }
   /// v(spec, field) for each parameter, in catalogue order.
   template <class Self, class V>
@@ -71,17 +65,10 @@ struct Rossler {
 
   /// Catalogue entry (tapdyn::SystemInfo); the flow is registered by its place in flows::AnyFlow.
   static SystemInfo describe() {
-    SystemInfo e;
-    e.name = "rossler";
-    e.kind = SystemKind::flow;
-    e.description = "Rossler flow x' = -y - z, y' = x + a y, z' = b + z (x - c)";
-    e.source = "O. E. Rossler, Phys. Lett. A 57, 397 (1976)";
-    e.variables = {"x", "y", "z"};
-    e.parameters = parameter_infos<Rossler>();
-    e.default_ic = {1.0, 1.0, 0.0};
-    e.forced = false;
-    e.divergence = "";
-    return e;
+    return {.name = "rossler", .kind = SystemKind::flow,
+            .description = "Rossler flow x' = -y - z, y' = x + a y, z' = b + z (x - c)",
+            .source = "O. E. Rossler, Phys. Lett. A 57, 397 (1976)", .variables = {"x", "y", "z"},
+            .parameters = parameter_infos<Rossler>(), .default_ic = {1.0, 1.0, 0.0}};
   }
   /// v(spec, field) for each parameter, in catalogue order.
   template <class Self, class V>
@@ -114,17 +101,11 @@ struct Duffing {
 
   /// Catalogue entry (tapdyn::SystemInfo); the flow is registered by its place in flows::AnyFlow.
   static SystemInfo describe() {
-    SystemInfo e;
-    e.name = "duffing";
-    e.kind = SystemKind::flow;
-    e.description = "forced Duffing oscillator x' = v, v' = -delta v - alpha x - beta x^3 + gamma cos(omega t)";
-    e.source = "Guckenheimer & Holmes, Nonlinear Oscillations (1983), sec. 2.2";
-    e.variables = {"x", "v"};
-    e.parameters = parameter_infos<Duffing>();
-    e.default_ic = {1.0, 0.0};
-    e.forced = true;
-    e.divergence = "-delta";
-    return e;
+    return {.name = "duffing", .kind = SystemKind::flow,
+            .description = "forced Duffing oscillator x' = v, v' = -delta v - alpha x - beta x^3 + gamma cos(omega t)",
+            .source = "Guckenheimer & Holmes, Nonlinear Oscillations (1983), sec. 2.2",
+            .variables = {"x", "v"}, .parameters = parameter_infos<Duffing>(), .default_ic = {1.0, 0.0},
+            .forced = true, .divergence = "-delta"};
   }
   /// v(spec, field) for each parameter, in catalogue order.
   template <class Self, class V>
@@ -156,17 +137,11 @@ struct Pendulum {
 
   /// Catalogue entry (tapdyn::SystemInfo); the flow is registered by its place in flows::AnyFlow.
   static SystemInfo describe() {
-    SystemInfo e;
-    e.name = "pendulum";
-    e.kind = SystemKind::flow;
-    e.description = "driven damped pendulum theta' = w, w' = -q w - sin theta + f cos(omega t) (theta unwrapped)";
-    e.source = "G. L. Baker, J. P. Gollub, Chaotic Dynamics (CUP 1996)";
-    e.variables = {"theta", "w"};
-    e.parameters = parameter_infos<Pendulum>();
-    e.default_ic = {0.2, 0.0};
-    e.forced = true;
-    e.divergence = "-q";
-    return e;
+    return {.name = "pendulum", .kind = SystemKind::flow,
+            .description = "driven damped pendulum theta' = w, w' = -q w - sin theta + f cos(omega t) (theta unwrapped)",
+            .source = "G. L. Baker, J. P. Gollub, Chaotic Dynamics (CUP 1996)", .variables = {"theta", "w"},
+            .parameters = parameter_infos<Pendulum>(), .default_ic = {0.2, 0.0}, .forced = true,
+            .divergence = "-q"};
   }
   /// v(spec, field) for each parameter, in catalogue order.
   template <class Self, class V>
@@ -199,18 +174,12 @@ struct HenonHeiles {
 
   /// Catalogue entry (tapdyn::SystemInfo); the flow is registered by its place in flows::AnyFlow.
   static SystemInfo describe() {
-    SystemInfo e;
-    e.name = "henon-heiles";
-    e.kind = SystemKind::flow;
-    e.description = "Henon-Heiles Hamiltonian H = (px^2 + py^2 + x^2 + y^2)/2 + x^2 y - y^3/3 (energy conserved)";
-    e.source = "M. Henon, C. Heiles, Astron. J. 69, 73 (1964)";
-    e.variables = {"x", "y", "px", "py"};
-    e.parameters = {};
     // E = 1/8: px = sqrt(2E - py^2 - y^2 + 2 y^3/3) at x = 0, y = 0.1, py = 0.
-    e.default_ic = {0.0, 0.1, std::sqrt(0.25 - 0.01 + 2.0 * 0.001 / 3.0), 0.0};
-    e.forced = false;
-    e.divergence = "0";
-    return e;
+    return {.name = "henon-heiles", .kind = SystemKind::flow,
+            .description = "Henon-Heiles Hamiltonian H = (px^2 + py^2 + x^2 + y^2)/2 + x^2 y - y^3/3 (energy conserved)",
+            .source = "M. Henon, C. Heiles, Astron. J. 69, 73 (1964)", .variables = {"x", "y", "px", "py"},
+            .default_ic = {0.0, 0.1, std::sqrt(0.25 - 0.01 + 2.0 * 0.001 / 3.0), 0.0},
+            .divergence = "0"};
   }
   /// No parameters.
   template <class Self, class V>

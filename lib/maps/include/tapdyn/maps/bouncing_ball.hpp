@@ -37,18 +37,12 @@ struct BouncingBallMap {
 
   /// Catalogue entry (tapdyn::SystemInfo); the map is registered by its place in maps::AnyMap.
   static SystemInfo describe() {
-    SystemInfo e;
-    e.name = "bouncing-ball";
-    e.description = "exact impact map of a ball on a table s = A sin(omega t); phase phi = omega t, velocity in g/omega";
-    e.source = "Holmes, J. Sound Vib. 84, 173 (1982); Luck & Mehta, Phys. Rev. E 48, 3988 (1993)";
-    e.variables = {"phi", "v"};
-    e.parameters = parameter_infos<BouncingBallMap>();
-    e.default_ic = {0.6, 3.2};
-    e.ic_low = {0.0, 2.0};
-    e.ic_high = {2 * std::numbers::pi, 6.0};
-    e.constant_det = false;
-    e.plot_variable = 1;
-    return e;
+    return {.name = "bouncing-ball",
+            .description = "exact impact map of a ball on a table s = A sin(omega t); phase phi = omega t, velocity in g/omega",
+            .source = "Holmes, J. Sound Vib. 84, 173 (1982); Luck & Mehta, Phys. Rev. E 48, 3988 (1993)",
+            .variables = {"phi", "v"}, .parameters = parameter_infos<BouncingBallMap>(),
+            .default_ic = {0.6, 3.2}, .ic_low = {0.0, 2.0}, .ic_high = {2 * std::numbers::pi, 6.0},
+            .constant_det = false, .plot_variable = 1};
   }
   /// v(spec, field) for each parameter, in catalogue order.
   template <class Self, class V>

@@ -78,20 +78,13 @@ struct ComMap {
 
   /// Catalogue entry (tapdyn::SystemInfo); the map is registered by its place in maps::AnyMap.
   static SystemInfo describe() {
-    SystemInfo e;
-    e.name = "com-map";
-    e.description = "centre of mass of a periodically tapped column: th' = (th + v) mod P, v' = rho v + gamma W(th'), "
-                   "W(s) = cos s on [0, pi], 0 on (pi, P)";
-    e.source = "Blackmore, Rosato, Tricoche, Urban, Zou, Physica D 273-274, 14 (2014)";
-    e.variables = {"theta", "v"};
-    e.parameters = parameter_infos<ComMap>();
-    e.physical = physical_infos();
-    e.default_ic = {1.0, 0.5};
-    e.ic_low = {0.0, 0.0};
-    e.ic_high = {2 * std::numbers::pi, 10.0};
-    e.constant_det = true;
-    e.plot_variable = 1;
-    return e;
+    return {.name = "com-map",
+            .description = "centre of mass of a periodically tapped column: th' = (th + v) mod P, v' = rho v + gamma W(th'), "
+                           "W(s) = cos s on [0, pi], 0 on (pi, P)",
+            .source = "Blackmore, Rosato, Tricoche, Urban, Zou, Physica D 273-274, 14 (2014)",
+            .variables = {"theta", "v"}, .parameters = parameter_infos<ComMap>(), .physical = physical_infos(),
+            .default_ic = {1.0, 0.5}, .ic_low = {0.0, 0.0}, .ic_high = {2 * std::numbers::pi, 10.0},
+            .constant_det = true, .plot_variable = 1};
   }
   /// v(spec, field) for each parameter, in catalogue order.
   template <class Self, class V>

@@ -26,18 +26,11 @@ struct DelayedLogisticMap {
 
   /// Catalogue entry (tapdyn::SystemInfo); the map is registered by its place in maps::AnyMap.
   static SystemInfo describe() {
-    SystemInfo e;
-    e.name = "delayed-logistic";
-    e.description = "delayed logistic map x' = y, y' = r y (1 - x); Neimark-Sacker of the fixed point at r = 2";
-    e.source = "Aronson, Chory, Hall, McGehee, Commun. Math. Phys. 83, 303 (1982)";
-    e.variables = {"x", "y"};
-    e.parameters = parameter_infos<DelayedLogisticMap>();
-    e.default_ic = {0.4, 0.4};
-    e.ic_low = {0.1, 0.1};
-    e.ic_high = {0.9, 0.9};
-    e.constant_det = false;
-    e.plot_variable = 0;
-    return e;
+    return {.name = "delayed-logistic",
+            .description = "delayed logistic map x' = y, y' = r y (1 - x); Neimark-Sacker of the fixed point at r = 2",
+            .source = "Aronson, Chory, Hall, McGehee, Commun. Math. Phys. 83, 303 (1982)",
+            .variables = {"x", "y"}, .parameters = parameter_infos<DelayedLogisticMap>(),
+            .default_ic = {0.4, 0.4}, .ic_low = {0.1, 0.1}, .ic_high = {0.9, 0.9}};
   }
   /// v(spec, field) for each parameter, in catalogue order.
   template <class Self, class V>

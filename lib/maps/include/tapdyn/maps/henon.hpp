@@ -28,18 +28,10 @@ struct HenonMap {
 
   /// Catalogue entry (tapdyn::SystemInfo); the map is registered by its place in maps::AnyMap.
   static SystemInfo describe() {
-    SystemInfo e;
-    e.name = "henon";
-    e.description = "Henon map x' = 1 - a x^2 + y, y' = b x";
-    e.source = "M. Henon, Commun. Math. Phys. 50, 69 (1976)";
-    e.variables = {"x", "y"};
-    e.parameters = parameter_infos<HenonMap>();
-    e.default_ic = {0.1, 0.1};
-    e.ic_low = {-0.5, -0.2};
-    e.ic_high = {0.5, 0.2};
-    e.constant_det = true;
-    e.plot_variable = 0;
-    return e;
+    return {.name = "henon", .description = "Henon map x' = 1 - a x^2 + y, y' = b x",
+            .source = "M. Henon, Commun. Math. Phys. 50, 69 (1976)", .variables = {"x", "y"},
+            .parameters = parameter_infos<HenonMap>(), .default_ic = {0.1, 0.1}, .ic_low = {-0.5, -0.2},
+            .ic_high = {0.5, 0.2}, .constant_det = true};
   }
   /// v(spec, field) for each parameter, in catalogue order.
   template <class Self, class V>

@@ -37,18 +37,11 @@ struct HolmesMap {
 
   /// Catalogue entry (tapdyn::SystemInfo); the map is registered by its place in maps::AnyMap.
   static SystemInfo describe() {
-    SystemInfo e;
-    e.name = "holmes";
-    e.description = "Holmes' bouncing-ball map (high-bounce limit): phi' = phi + v, v' = alpha v - gamma cos(phi + v)";
-    e.source = "P. J. Holmes, J. Sound Vib. 84, 173 (1982)";
-    e.variables = {"phi", "v"};
-    e.parameters = parameter_infos<HolmesMap>();
-    e.default_ic = {1.0, 6.0};
-    e.ic_low = {0.0, 0.0};
-    e.ic_high = {2 * std::numbers::pi, 12.0};
-    e.constant_det = true;
-    e.plot_variable = 1;
-    return e;
+    return {.name = "holmes",
+            .description = "Holmes' bouncing-ball map (high-bounce limit): phi' = phi + v, v' = alpha v - gamma cos(phi + v)",
+            .source = "P. J. Holmes, J. Sound Vib. 84, 173 (1982)", .variables = {"phi", "v"},
+            .parameters = parameter_infos<HolmesMap>(), .default_ic = {1.0, 6.0}, .ic_low = {0.0, 0.0},
+            .ic_high = {2 * std::numbers::pi, 12.0}, .constant_det = true, .plot_variable = 1};
   }
   /// v(spec, field) for each parameter, in catalogue order.
   template <class Self, class V>

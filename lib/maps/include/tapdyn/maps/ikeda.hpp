@@ -42,18 +42,11 @@ struct IkedaMap {
 
   /// Catalogue entry (tapdyn::SystemInfo); the map is registered by its place in maps::AnyMap.
   static SystemInfo describe() {
-    SystemInfo e;
-    e.name = "ikeda";
-    e.description = "Ikeda map z' = a + u z exp(i (kappa - eta / (1 + |z|^2))), z = x + i y";
-    e.source = "K. Ikeda, Opt. Commun. 30, 257 (1979)";
-    e.variables = {"x", "y"};
-    e.parameters = parameter_infos<IkedaMap>();
-    e.default_ic = {0.1, 0.1};
-    e.ic_low = {-1.0, -1.0};
-    e.ic_high = {1.0, 1.0};
-    e.constant_det = true;
-    e.plot_variable = 0;
-    return e;
+    return {.name = "ikeda",
+            .description = "Ikeda map z' = a + u z exp(i (kappa - eta / (1 + |z|^2))), z = x + i y",
+            .source = "K. Ikeda, Opt. Commun. 30, 257 (1979)", .variables = {"x", "y"},
+            .parameters = parameter_infos<IkedaMap>(), .default_ic = {0.1, 0.1}, .ic_low = {-1.0, -1.0},
+            .ic_high = {1.0, 1.0}, .constant_det = true};
   }
   /// v(spec, field) for each parameter, in catalogue order.
   template <class Self, class V>

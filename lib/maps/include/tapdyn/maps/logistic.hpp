@@ -23,18 +23,10 @@ struct LogisticMap {
 
   /// Catalogue entry (tapdyn::SystemInfo); the map is registered by its place in maps::AnyMap.
   static SystemInfo describe() {
-    SystemInfo e;
-    e.name = "logistic";
-    e.description = "logistic map x' = r x (1 - x)";
-    e.source = "R. M. May, Nature 261, 459 (1976)";
-    e.variables = {"x"};
-    e.parameters = parameter_infos<LogisticMap>();
-    e.default_ic = {0.3};
-    e.ic_low = {0.0};
-    e.ic_high = {1.0};
-    e.constant_det = false;
-    e.plot_variable = 0;
-    return e;
+    return {.name = "logistic", .description = "logistic map x' = r x (1 - x)",
+            .source = "R. M. May, Nature 261, 459 (1976)", .variables = {"x"},
+            .parameters = parameter_infos<LogisticMap>(), .default_ic = {0.3}, .ic_low = {0.0},
+            .ic_high = {1.0}};
   }
   /// v(spec, field) for each parameter, in catalogue order.
   template <class Self, class V>

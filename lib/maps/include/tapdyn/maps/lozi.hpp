@@ -31,18 +31,10 @@ struct LoziMap {
 
   /// Catalogue entry (tapdyn::SystemInfo); the map is registered by its place in maps::AnyMap.
   static SystemInfo describe() {
-    SystemInfo e;
-    e.name = "lozi";
-    e.description = "Lozi map x' = 1 - a |x| + y, y' = b x";
-    e.source = "R. Lozi, J. Phys. Colloques 39, C5-9 (1978)";
-    e.variables = {"x", "y"};
-    e.parameters = parameter_infos<LoziMap>();
-    e.default_ic = {0.1, 0.1};
-    e.ic_low = {-0.5, -0.2};
-    e.ic_high = {0.5, 0.2};
-    e.constant_det = true;
-    e.plot_variable = 0;
-    return e;
+    return {.name = "lozi", .description = "Lozi map x' = 1 - a |x| + y, y' = b x",
+            .source = "R. Lozi, J. Phys. Colloques 39, C5-9 (1978)", .variables = {"x", "y"},
+            .parameters = parameter_infos<LoziMap>(), .default_ic = {0.1, 0.1}, .ic_low = {-0.5, -0.2},
+            .ic_high = {0.5, 0.2}, .constant_det = true};
   }
   /// v(spec, field) for each parameter, in catalogue order.
   template <class Self, class V>

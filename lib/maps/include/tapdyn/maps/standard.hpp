@@ -36,18 +36,12 @@ struct StandardMap {
 
   /// Catalogue entry (tapdyn::SystemInfo); the map is registered by its place in maps::AnyMap.
   static SystemInfo describe() {
-    SystemInfo e;
-    e.name = "standard";
-    e.description = "Chirikov standard map on the torus: p' = p + K sin th, th' = th + p' (both mod 2 pi)";
-    e.source = "B. V. Chirikov, Phys. Rep. 52, 263 (1979)";
-    e.variables = {"theta", "p"};
-    e.parameters = parameter_infos<StandardMap>();
-    e.default_ic = {1.0, 0.5};
-    e.ic_low = {0.0, -std::numbers::pi};
-    e.ic_high = {2 * std::numbers::pi, std::numbers::pi};
-    e.constant_det = true;
-    e.plot_variable = 1;
-    return e;
+    return {.name = "standard",
+            .description = "Chirikov standard map on the torus: p' = p + K sin th, th' = th + p' (both mod 2 pi)",
+            .source = "B. V. Chirikov, Phys. Rep. 52, 263 (1979)", .variables = {"theta", "p"},
+            .parameters = parameter_infos<StandardMap>(), .default_ic = {1.0, 0.5},
+            .ic_low = {0.0, -std::numbers::pi}, .ic_high = {2 * std::numbers::pi, std::numbers::pi},
+            .constant_det = true, .plot_variable = 1};
   }
   /// v(spec, field) for each parameter, in catalogue order.
   template <class Self, class V>
