@@ -1,16 +1,18 @@
 # SPDX-License-Identifier: MIT
 cmake_minimum_required(VERSION 3.25)
-project(tapdyn VERSION 0.1.0 DESCRIPTION "Dynamical analysis of multibody (granular) flows" LANGUAGES CXX)
+project(tapdyn VERSION 0.2.0 DESCRIPTION "Dynamical analysis of multibody (granular) flows" LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+# A parent project (add_subdirectory, FetchContent) keeps its own build type and gets no tests.
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(TAPDYN_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(TAPDYN_BUILD_TESTS "Build the Catch2 test suite (default: only when tapdyn is the top-level project)"
+  ${PROJECT_IS_TOP_LEVEL})
 option(TAPDYN_BUILD_BENCHMARKS "Build the benchmarks under scripts/bench" OFF)
 
 # Every dependency is a Debian 12 package (scripts/setup-deps.sh installs them).
@@ -41,8 +43,11 @@ if(NOT TAPDYN_GIT_HASH)
   set(TAPDYN_GIT_HASH "unknown")
 endif()
 
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(TapdynModule)
 add_subdirectory(lib)
 add_subdirectory(tools)
+include(TapdynPackage)
 if(TAPDYN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -2,6 +2,8 @@
 # Modules form a DAG (docs/design.md): core <- maps, flows, dem, bsr, hamiltonian;
 # analysis sees only core's concepts; app (the application layer: run by name, write, plot)
 # may use all of them and nothing depends on it but tools/.
+# Each lib/<module>/CMakeLists.txt is one tapdyn_add_module() call (cmake/TapdynModule.cmake):
+# target tapdyn::<module>, installed and exported.
 add_subdirectory(core)
 add_subdirectory(maps)
 add_subdirectory(flows)

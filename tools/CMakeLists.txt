@@ -17,4 +17,4 @@ add_executable(tapdyn
   poincare.cpp
   dimension.cpp)
 target_link_libraries(tapdyn PRIVATE tapdyn::app tapdyn::dem tapdyn::bsr tapdyn::hamiltonian tapdyn::flows GSL::gsl tapdyn::warnings)
-install(TARGETS tapdyn RUNTIME DESTINATION bin)
+install(TARGETS tapdyn RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

@@ -13,7 +13,7 @@ cli::Subcommand add_hamiltonian(CLI::App& app) {
   auto* sub = app.add_subcommand("hamiltonian", "Integrate a Hamiltonian particle system with a structure-preserving scheme");
   sub->footer("Example: tapdyn hamiltonian --system vortices --scheme gauss4 --config collapse --dt 1e-3 --steps 1000 -o run.tsv\n"
               "Writes t, H, the impulses and the state every --record-every steps. Exit 1 if the run fails\n"
-              "(coincident particles, a solver that does not converge); the file then holds the steps before it.");
+              "(coincident particles, a solver that does not converge); the file then holds the steps before it.\n" + scheme_help());
   add_hamiltonian_flags(*sub, *f);
   cli::add_output_flags(*sub, f->out, "trajectory file");
   return {sub, [f, sub]() {

@@ -19,7 +19,7 @@ cli::Subcommand add_invariants(CLI::App& app) {
   auto* sub = app.add_subcommand("invariants", "Invariant-conservation check: relative errors of H and the impulses over [0, 10T]");
   sub->footer("Example: tapdyn invariants --system vortices --scheme pair-yoshida4 --config random:5 --dt 1e-2 --steps 1e3 --tolerance 1e-6\n"
               "T = steps * dt; the run covers 10T. Prints max |dH/H| on [0, T] and [0, 10T], the secular slope, the\n"
-              "impulse errors and PASS or FAIL; exit 1 on FAIL. -o writes the error time series.");
+              "impulse errors and PASS or FAIL; exit 1 on FAIL. -o writes the error time series.\n" + scheme_help());
   add_hamiltonian_flags(*sub, f->h);
   cli::bind_option(*sub, "tolerance", f->tolerance, "largest relative error of a conserved invariant for PASS");
   cli::add_output_flags(*sub, f->h.out, "error time-series file");

@@ -1,10 +1,5 @@
 # SPDX-License-Identifier: MIT
-add_library(tapdyn_bsr
-  src/bsr.cpp
-  src/output.cpp
-  src/compare.cpp)
-add_library(tapdyn::bsr ALIAS tapdyn_bsr)
-target_include_directories(tapdyn_bsr PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(tapdyn_bsr
+tapdyn_add_module(bsr
+  SOURCES src/bsr.cpp src/output.cpp src/compare.cpp
   PUBLIC tapdyn::core tapdyn::dem
-  PRIVATE GSL::gsl tapdyn::warnings)
+  PRIVATE GSL::gsl)

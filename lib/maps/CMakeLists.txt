@@ -1,7 +1,4 @@
 # SPDX-License-Identifier: MIT
-add_library(tapdyn_maps
-  src/bouncing_ball.cpp
-  src/catalogue.cpp)
-add_library(tapdyn::maps ALIAS tapdyn_maps)
-target_include_directories(tapdyn_maps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(tapdyn_maps PUBLIC tapdyn::core PRIVATE tapdyn::warnings)
+tapdyn_add_module(maps
+  SOURCES src/bouncing_ball.cpp src/catalogue.cpp
+  PUBLIC tapdyn::core)

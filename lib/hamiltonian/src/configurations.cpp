@@ -4,7 +4,6 @@
 #include <cmath>
 #include <numbers>
 #include <random>
-#include <toml++/toml.h>
 
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/number.hpp"
@@ -77,59 +76,6 @@ Configuration builtin_configuration(const std::string& spec, std::uint64_t seed)
     return kind == "ngon" ? ngon(static_cast<int>(n)) : random_vortices(static_cast<int>(n), seed);
   }
   throw InvalidArgument("--config '" + spec + "'; known: ngon:N, random:N, collapse");
-}
-
-namespace {
-std::vector<double> number_array(const toml::table& t, const char* key, const std::string& where) {
-  std::vector<double> out;
-  const auto* node = t.get(key);
-  if (!node) return out;
-  const auto* arr = node->as_array();
-  if (!arr) throw InvalidArgument(where + ": key '" + key + "' must be an array of numbers");
-  for (const auto& e : *arr) {
-    const auto v = e.value<double>();
-    if (!v || !std::isfinite(*v)) throw InvalidArgument(where + ": key '" + key + "' must hold finite numbers only");
-    out.push_back(*v);
-  }
-  return out;
-}
-}  // namespace
-
-CaseFile read_case_file(const std::string& path) {
-  toml::table t;
-  try {
-    t = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    const auto& src = e.source();
-    if (src.begin.line == 0 || std::string(e.description()).find("could not be opened") != std::string::npos ||
-        std::string(e.description()).find("File could not") != std::string::npos)
-      throw IoError("cannot read case file '" + path + "': " + std::string(e.description()));
-    throw InvalidArgument("case file '" + path + "' line " + std::to_string(src.begin.line) + ": " +
-                          std::string(e.description()));
-  }
-  const std::string where = "case file '" + path + "'";
-  static const char* known[] = {"system", "scheme", "dt", "steps", "kirchhoff_units", "omega0", "radius", "trap",
-                                "space_dimension", "config", "gamma", "x", "y", "description"};
-  for (const auto& [k, v] : t) {
-    bool ok = false;
-    for (const char* name : known) ok = ok || k.str() == name;
-    if (!ok) throw InvalidArgument(where + ": unknown key '" + std::string(k.str()) + "'");
-  }
-  CaseFile c;
-  c.system = t["system"].value_or(std::string{});
-  c.scheme = t["scheme"].value_or(std::string{});
-  c.config = t["config"].value_or(std::string{});
-  c.dt = t["dt"].value_or(0.0);
-  c.steps = t["steps"].value_or(0LL);
-  c.kirchhoff_units = t["kirchhoff_units"].value_or(false);
-  c.omega0 = t["omega0"].value_or(1.0);
-  c.radius = t["radius"].value_or(1.0);
-  c.trap = t["trap"].value_or(0.0);
-  c.space_dimension = static_cast<int>(t["space_dimension"].value_or(1LL));
-  c.gamma = number_array(t, "gamma", where);
-  c.x = number_array(t, "x", where);
-  c.y = number_array(t, "y", where);
-  return c;
 }
 
 }  // namespace tapdyn::hamiltonian

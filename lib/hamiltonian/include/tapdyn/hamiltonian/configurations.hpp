@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// Built-in initial configurations and TOML case files.
+/// Built-in initial configurations (case files: case.hpp).
 #include <Eigen/Core>
 #include <cstdint>
 #include <string>
@@ -29,25 +29,5 @@ Configuration random_vortices(int n, std::uint64_t seed, double radius = 1.0);
 
 /// Parses "ngon:N", "random:N" (seed from `seed`) or "collapse"; throws InvalidArgument.
 Configuration builtin_configuration(const std::string& spec, std::uint64_t seed);
-
-/// A TOML case file (docs/hamiltonian.md, data/cases/): top-level keys `system`, `scheme`,
-/// `dt`, `steps`, optional `kirchhoff_units`, `omega0`, `radius`, `trap`, `space_dimension`,
-/// and the particles as arrays `gamma = [...]`, `x = [...]` (N·n values), `y = [...]`
-/// (vortices: y coordinates; magnets: velocities, default 0), or `config = "ngon:5"`.
-struct CaseFile {
-  std::string system;       ///< "vortices", "magnets", "bec" (empty: not given)
-  std::string scheme;       ///< empty: not given
-  double dt = 0.0;          ///< 0: not given
-  long long steps = 0;      ///< 0: not given
-  bool kirchhoff_units = false;
-  double omega0 = 1.0;
-  double radius = 1.0;
-  double trap = 0.0;
-  int space_dimension = 1;
-  std::string config;       ///< built-in configuration, if any
-  std::vector<double> gamma, x, y;
-};
-/// Reads a case file; throws IoError if unreadable, InvalidArgument naming the file, line and key otherwise.
-CaseFile read_case_file(const std::string& path);
 
 }  // namespace tapdyn::hamiltonian

@@ -3,11 +3,15 @@
 /// Runs behind `tapdyn hamiltonian` and `tapdyn invariants`: a system and a scheme chosen by
 /// name, built-in or TOML initial data, trajectory and invariant-error tables, pictures.
 #include <cstdint>
+#include <optional>
+#include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tapdyn/core/table.hpp"
 #include "tapdyn/hamiltonian/integrate.hpp"
+#include "tapdyn/hamiltonian/schemes.hpp"
 
 namespace tapdyn::hamiltonian {
 
@@ -18,21 +22,42 @@ struct RunConfig {
   std::string config;         ///< built-in initial data: ngon:N, random:N, collapse (vortices, bec), line:N (magnets)
   std::string case_file;      ///< TOML case file (data/cases/); flags given explicitly override it
   IntegrateOptions integrate; ///< dt, steps, record_every
-  bool dt_given = false, steps_given = false;
   long long seed = 1;           ///< seed of random:N
   bool kirchhoff_units = false; ///< vortices and bec: interaction c = 1/(2π) instead of 1
-  double omega0 = 1.0;          ///< bec: precession rate at the centre
-  double radius = 1.0;          ///< bec: Thomas–Fermi radius R
-  double trap = 0.0;            ///< magnets: harmonic trap coefficient
+  double omega0 = 1.0;          ///< bec: precession rate at the centre (1/time unit)
+  double radius = 1.0;          ///< bec: Thomas–Fermi radius R (length unit)
+  double trap = 0.0;            ///< magnets: harmonic trap coefficient (1/time unit²)
   int space_dimension = 1;      ///< magnets: n
+  /// Settings given on the command line, by key (visit_fields names, plus "record_every" and
+  /// "seed"); the case file fills every other key it sets. Not compared with defaults, so
+  /// `--omega0 1` wins over a case file's omega0.
+  std::set<std::string> given;
 };
 
-/// The scheme names a system accepts (first: the default).
-std::vector<std::string> scheme_names(const std::string& system);
+/// Calls v(key, ref, help) for every setting that a flag (--key, '_' as '-') and a case-file key
+/// share: one list, so both get the same type and range checks (setting_error).
+template <class V>
+void visit_fields(RunConfig& c, V&& v) {
+  v("system", c.system, "vortices, magnets or bec (default: the case file's, else vortices)");
+  v("scheme", c.scheme, "integrator, from the list below (default: the case file's, else gauss4)");
+  v("config", c.config, "built-in initial data: ngon:N, random:N, collapse; magnets: line:N (default ngon:3, line:3)");
+  v("dt", c.integrate.dt, "time step (system time units; negative: backwards)");
+  v("steps", c.integrate.steps, "number of steps");
+  v("kirchhoff_units", c.kirchhoff_units, "vortices: interaction 1/(2 pi) (circulations) instead of 1");
+  v("omega0", c.omega0, "bec: precession rate at the trap centre (1/time unit)");
+  v("radius", c.radius, "bec: Thomas-Fermi radius R (length unit)");
+  v("trap", c.trap, "magnets: harmonic trap coefficient (1/time unit^2; 0: none)");
+  v("space_dimension", c.space_dimension, "magnets: dimension n of space (1, 2, 3)");
+}
+
+/// What is wrong with setting `key` of `c` ("must be > 0" and the like), or nothing. The checks
+/// of one key, whether it came from a flag or a case file.
+std::optional<std::string> setting_error(std::string_view key, const RunConfig& c);
 
 /// A finished run: the trajectory and what it was run with.
 struct RunOutput {
   RunConfig config;            ///< after defaults and the case file were applied
+  System system;               ///< the system as built (its kind decides the columns)
   IntegrateResult result;
   std::vector<double> gamma;
   int order = 0;               ///< the scheme's order
@@ -42,8 +67,9 @@ struct RunOutput {
   std::vector<std::string> references;     ///< methods' and systems' sources
 };
 
-/// Resolves defaults and the case file, validates everything (InvalidArgument naming the
-/// flag or key), builds the system and the initial state.
+/// Resolves defaults and the case file (each key it sets fills a setting not in `c.given`),
+/// validates everything (InvalidArgument naming the flag, or the case file and key), builds the
+/// system and the initial state.
 RunConfig resolve(const RunConfig& c);
 /// Integrates; the status of the result says whether it worked (never throws on numerical failure).
 RunOutput run(const RunConfig& resolved);

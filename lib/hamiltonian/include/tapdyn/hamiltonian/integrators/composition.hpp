@@ -29,6 +29,7 @@ std::string_view to_string(CompositionMethod m);
 template <class Base>
 class Composition : public StepperTypes {
  public:
+  using composed_type = Base;  ///< the base step (a composition applies where its base does)
   explicit Composition(CompositionMethod m, Base base = Base{})
       : base_(std::move(base)), w_(composition_weights(m)), order_(composition_order(m)) {}
   order_type order() const { return order_; }

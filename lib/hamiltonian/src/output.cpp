@@ -1,0 +1,158 @@
+// SPDX-License-Identifier: MIT
+// Writers and pictures of `tapdyn hamiltonian` and `tapdyn invariants`.
+#include <variant>
+
+#include "system_kind.hpp"
+#include "tapdyn/core/gnuplot.hpp"
+#include "tapdyn/core/number.hpp"
+#include "tapdyn/hamiltonian/run.hpp"
+
+namespace tapdyn::hamiltonian {
+
+namespace {
+using detail::is_magnets;
+using detail::space_dimension;
+
+void describe(const RunOutput& o, Provenance& p) {
+  const auto& c = o.config;
+  p.add("system", c.system);
+  p.add("scheme", c.scheme);
+  p.add("order", static_cast<long long>(o.order));
+  p.add("symplectic", std::string(o.symplectic ? "yes" : "no"));
+  p.add("dt", c.integrate.dt);
+  p.add("steps", c.integrate.steps);
+  p.add("record_every", c.integrate.record_every);
+  if (!c.config.empty()) p.add("config", c.config);
+  if (!c.case_file.empty()) p.add("case", c.case_file);
+  if (c.config.rfind("random", 0) == 0) p.add("seed", c.seed);
+  if (!is_magnets(o.system)) p.add("kirchhoff_units", std::string(c.kirchhoff_units ? "true" : "false"));
+  if (std::holds_alternative<BecVortices>(o.system)) {
+    p.add("omega0", c.omega0);
+    p.add("radius", c.radius);
+  }
+  if (is_magnets(o.system)) {
+    p.add("space_dimension", static_cast<long long>(c.space_dimension));
+    p.add("trap", c.trap);
+  }
+  std::string g;
+  for (double x : o.gamma) g += (g.empty() ? "" : ",") + format_double(x);
+  p.add("gamma", g);
+  p.add("status", std::string(to_string(o.result.status)));
+  if (!o.result.message.empty()) p.add("message", o.result.message);
+  p.add("conserved", std::string("H") + (o.conserved.linear ? ", linear impulse" : "") +
+                         (o.conserved.angular ? ", angular impulse" : ""));
+  for (const auto& r : o.references) p.note("reference: " + r);
+}
+
+std::vector<std::string> impulse_columns(const System& s) {
+  if (!is_magnets(s)) return {"P_x", "P_y", "I"};
+  const int n = space_dimension(s);
+  if (n == 1) return {"p_x"};
+  if (n == 2) return {"p_x", "p_y", "L_z"};
+  return {"p_x", "p_y", "p_z", "L_x", "L_y", "L_z"};
+}
+void append_impulses(std::string& row, const System& s, const Invariants& inv) {
+  auto add = [&row](double x) {
+    row += ' ';
+    append_double(row, x);
+  };
+  const int n = space_dimension(s);
+  if (!is_magnets(s)) {
+    add(inv.linear[0]);
+    add(inv.linear[1]);
+    add(inv.angular[0]);
+  } else if (n == 1) {
+    add(inv.linear[0]);
+  } else if (n == 2) {
+    add(inv.linear[0]);
+    add(inv.linear[1]);
+    add(inv.angular[2]);
+  } else {
+    for (double x : inv.linear) add(x);
+    for (double x : inv.angular) add(x);
+  }
+}
+}  // namespace
+
+void write_trajectory(const RunOutput& o, Provenance p, AtomicFile& file) {
+  describe(o, p);
+  std::vector<std::string> cols{"t", "H"};
+  for (const auto& s : impulse_columns(o.system)) cols.push_back(s);
+  for (const auto& s : o.state_columns) cols.push_back(s);
+  std::string text = table_header(p, cols);
+  for (std::size_t i = 0; i < o.result.times.size(); ++i) {
+    append_double(text, o.result.times[i]);
+    text += ' ';
+    append_double(text, o.result.invariants[i].energy);
+    append_impulses(text, o.system, o.result.invariants[i]);
+    for (Eigen::Index j = 0; j < o.result.states[i].size(); ++j) {
+      text += ' ';
+      append_double(text, o.result.states[i](j));
+    }
+    text += '\n';
+  }
+  file.write(text);
+}
+
+void write_invariant_errors(const RunOutput& o, const InvariantErrors& e, const InvariantSummary& s, Provenance p,
+                            AtomicFile& file) {
+  describe(o, p);
+  p.add("max_rel_dH_T", s.max_energy_T);
+  p.add("max_rel_dH_10T", s.max_energy_10T);
+  p.add("ratio_10T_T", s.ratio);
+  p.add("secular_slope", s.slope);
+  p.add("max_rel_linear_impulse", s.max_linear);
+  p.add("max_rel_angular_impulse", s.max_angular);
+  p.note("columns: relative errors dH/H (signed), |dP|/sum|g||z0|, |dL|/sum|g||z0|^2 (see docs/hamiltonian.md)");
+  std::string text = table_header(p, {"t", "rel_dH", "rel_dlinear", "rel_dangular"});
+  for (std::size_t i = 0; i < e.t.size(); ++i) {
+    append_double(text, e.t[i]);
+    for (double x : {e.energy[i], e.linear[i], e.angular[i]}) {
+      text += ' ';
+      append_double(text, x);
+    }
+    text += '\n';
+  }
+  file.write(text);
+}
+
+void plot_trajectory(const std::string& data, const std::string& png, const RunOutput& o) {
+  const std::string q = gnuplot_quote(data);
+  const int n = static_cast<int>(o.gamma.size());
+  const int first_state = 3 + static_cast<int>(impulse_columns(o.system).size());
+  const int d = space_dimension(o.system);
+  const bool planar = d >= 2;
+  std::string s = "set multiplot layout 1,2 title " + gnuplot_quote(o.config.system + " with " + o.config.scheme) + "\n";
+  s += "set datafile commentschars '#'\n";
+  if (planar) {
+    s += "set size ratio -1\nset title 'trajectories'\nset xlabel 'x'\nset ylabel 'y'\nplot ";
+    for (int k = 0; k < n && k < 50; ++k) {
+      const int cx = first_state + d * k;
+      s += (k ? ", " : "") + q + " using " + std::to_string(cx) + ":" + std::to_string(cx + 1) + " with lines notitle";
+    }
+  } else {
+    s += "set title 'trajectories'\nset xlabel 't'\nset ylabel 'x'\nplot ";
+    for (int k = 0; k < n && k < 50; ++k)
+      s += (k ? ", " : "") + q + " using 1:" + std::to_string(first_state + k) + " with lines notitle";
+  }
+  s += "\nset size noratio\nset logscale y\nset format y '10^{%L}'\nset title 'relative energy error'\n";
+  s += "set xlabel 't'\nset ylabel '|H - H_0| / |H_0|'\n";
+  s += "stats " + q + " using 2 every ::0::0 nooutput\nh0 = STATS_min\nhs = (abs(h0) > 0 ? abs(h0) : 1)\n";
+  s += "plot " + q + " using 1:(abs($2 - h0) > 0 ? abs($2 - h0) / hs : NaN) with lines lw 1.5 notitle\n";
+  s += "unset multiplot\n";
+  render_png(png, s, 1400, 650);
+}
+
+void plot_invariant_errors(const std::string& data, const std::string& png, const RunOutput& o) {
+  const std::string q = gnuplot_quote(data);
+  std::string s = "set datafile commentschars '#'\nset logscale y\nset format y '10^{%L}'\n";
+  s += "set title " + gnuplot_quote("invariant errors: " + o.config.system + " with " + o.config.scheme) + "\n";
+  s += "set xlabel 't'\nset ylabel 'relative error'\nset key bottom right\n";
+  s += "plot " + q + " using 1:(abs($2) > 0 ? abs($2) : NaN) with lines lw 1.5 title '|dH/H|'";
+  if (o.conserved.linear) s += ", " + q + " using 1:($3 > 0 ? $3 : NaN) with lines title 'linear impulse'";
+  if (o.conserved.angular) s += ", " + q + " using 1:($4 > 0 ? $4 : NaN) with lines title 'angular impulse'";
+  s += "\n";
+  render_png(png, s, 1000, 650);
+}
+
+}  // namespace tapdyn::hamiltonian
