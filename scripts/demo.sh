@@ -6,8 +6,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup-deps.sh
-bash scripts/build.sh release
-tapdyn=build/release/tools/tapdyn
+# The ci preset's tool (-O2, asserts on, warnings as errors): the same build test.sh uses, so the
+# two README commands build the libraries once. Its numbers equal a release build's (no
+# -ffast-math, ISO C++ so no FMA contraction; asserts do not change values).
+bash scripts/build.sh ci --target tapdyn
+tapdyn=build/ci/tools/tapdyn
 mkdir -p out
 
 # gamma = 2 omega^2 a (1 + e) N / g: 45.9 for the paper's Fig. 5 taps (a = 0.75 d, N = 20)

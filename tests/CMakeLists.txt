@@ -75,8 +75,8 @@ target_compile_definitions(tapdyn_dem_tests PRIVATE
   TAPDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(tapdyn_dem_tests tapdyn)
 tapdyn_add_tests(hamiltonian
-  SOURCES hamiltonian/systems_test.cpp hamiltonian/order_test.cpp hamiltonian/structure_test.cpp
-          hamiltonian/physics_test.cpp
+  SOURCES hamiltonian/systems_test.cpp hamiltonian/schemes_test.cpp hamiltonian/structure_test.cpp
+          hamiltonian/physics_test.cpp hamiltonian/case_test.cpp
   LIBS tapdyn::hamiltonian OpenMP::OpenMP_CXX)
 tapdyn_add_tests(bsr
   SOURCES bsr/bsr_test.cpp bsr/equilibrium_test.cpp bsr/compare_test.cpp
@@ -85,3 +85,12 @@ tapdyn_add_tests(flows
   SOURCES flows/systems_test.cpp flows/poincare_test.cpp flows/lyapunov_test.cpp
           flows/dimension_test.cpp flows/catalogue_test.cpp
   LIBS tapdyn::flows tapdyn::analysis tapdyn::maps)
+
+# The CMake package: a consumer project built against a `cmake --install` prefix (no rebuild of
+# tapdyn; needs the libraries built, as after `cmake --build`).
+add_test(NAME package.consumer
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package -DGENERATOR=${CMAKE_GENERATOR}
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+    -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
+set_tests_properties(package.consumer PROPERTIES LABELS package TIMEOUT 240)

@@ -45,7 +45,7 @@ TEST_CASE("hamiltonian: bad input is one line, exit 2, no file", "[unit]") {
       {"hamiltonian --config hexagon", "known: ngon:N, random:N, collapse"},
       {"hamiltonian --case " + bad_case, "vortices 0 and 1 coincide"},
       {"hamiltonian --case " + d.file("missing.toml"), "missing.toml"},
-      {"hamiltonian --system magnets --space-dimension 4", "space_dimension = 4"},
+      {"hamiltonian --system magnets --space-dimension 4", "--space-dimension = 4; must be 1, 2 or 3"},
       {"hamiltonian --system bec --radius -1", "radius = -1"},
       {"invariants --tolerance 0", "tolerance = 0"},
       {"hamiltonian --bogus", "bogus"},
@@ -174,4 +174,34 @@ TEST_CASE("a failing run exits 1, names the step and writes no NaN", "[unit]") {
   const auto text = tapdyn::testing::slurp(out);
   CHECK(text.find("nan") == std::string::npos);
   CHECK(tapdyn::read_table_rows(out).size() == 1);  // only t = 0: the steps before the failure
+}
+
+TEST_CASE("hamiltonian: a flag given at its default value wins over the case file", "[unit]") {
+  // Issue 12: the merge compared flags with their defaults, so `--omega0 1` lost to the file's 0.5.
+  TempDir d("ham_merge");
+  const std::string out = d.file("run.tsv");
+  const std::string bec = std::string(TAPDYN_SOURCE_DIR) + "/data/cases/bec_vortex_dipole.toml";
+  auto header_has = [&](const std::string& line) {
+    const auto t = tapdyn::read_table_text(out);
+    for (const auto& h : t.header)
+      if (h.find(line) != std::string::npos) return true;
+    return false;
+  };
+  auto r = run_tapdyn("hamiltonian --case '" + bec + "' --omega0 1 --steps 5 -o '" + out + "'");
+  CAPTURE(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(header_has("omega0 = 1"));
+  CHECK(header_has("steps = 5"));
+  CHECK(header_has("scheme = pair-yoshida4"));  // not given: from the file
+  r = run_tapdyn("hamiltonian --case '" + bec + "' --steps 5 -o '" + out + "'");
+  REQUIRE(r.status == 0);
+  CHECK(header_has("omega0 = 0.5"));
+}
+
+TEST_CASE("hamiltonian --help lists every registered scheme with its order", "[unit]") {
+  const auto r = run_tapdyn("hamiltonian --help");
+  REQUIRE(r.status == 0);
+  for (const char* line : {"gauss4            4 SR-", "rk4               4 ---", "dopri5            5 --A",
+                           "verlet-kahan-li8  8 SR-  magnets", "pair-kahan-li8    8 SR-  vortices,bec"})
+    CHECK(r.out.find(line) != std::string::npos);
 }
