@@ -8,6 +8,7 @@
 
 #include "tapdyn/analysis/correlation_dimension.hpp"
 #include "tapdyn/analysis/lyapunov.hpp"
+#include "tapdyn/core/error.hpp"
 #include "tapdyn/core/version.hpp"
 #include "tapdyn/maps/henon.hpp"
 
@@ -27,5 +28,5 @@ int main() {
   } catch (const tapdyn::InvalidArgument& e) {
     std::printf("refused as it should: %s\n", e.what());
   }
-  return std::string_view(tapdyn::version) == TAPDYN_EXPECTED_VERSION ? 0 : 1;
+  return std::string_view(tapdyn::version) == TAPDYN_PACKAGE_VERSION ? 0 : 1;
 }
