@@ -45,6 +45,7 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(TapdynModule)
+include(TapdynPch)
 add_subdirectory(lib)
 add_subdirectory(tools)
 include(TapdynPackage)

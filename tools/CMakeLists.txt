@@ -17,4 +17,5 @@ add_executable(tapdyn
   poincare.cpp
   dimension.cpp)
 target_link_libraries(tapdyn PRIVATE tapdyn::app tapdyn::dem tapdyn::bsr tapdyn::hamiltonian tapdyn::flows GSL::gsl tapdyn::warnings)
+tapdyn_precompile(tapdyn)
 install(TARGETS tapdyn RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
