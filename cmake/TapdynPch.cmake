@@ -1,7 +1,9 @@
 # SPDX-License-Identifier: MIT
 # Precompiled third-party headers for the translation units that parse them all: the tool
-# (every tools/*.cpp parses CLI11, Eigen and, through the flow catalogue, Boost.Odeint) and the
-# tests (Catch2 besides). Measured on tools/sweep.cpp (docs/performance.md, "Build time"):
+# (every tools/*.cpp parses CLI11, Eigen and, through the flow catalogue, Boost.Odeint). Not yet
+# for the tests: one PCH shared by every test executable (REUSE_FROM) is invalid for the ones
+# built with -fopenmp (Eigen reads _OPENMP), which -Winvalid-pch with -Werror turns into an error,
+# and a PCH per executable costs about what it saves; measure before adding it. Measured on tools/sweep.cpp (docs/performance.md, "Build time"):
 # 23.7 s of CPU (user + sys) without, 13.9 s with the header precompiled once (25 s).
 #
 # Default: ON for a plain build (a fresh machine, scripts/demo.sh and test.sh), OFF under a
@@ -14,7 +16,7 @@ else()
   set(_tapdyn_pch_default ON)
 endif()
 option(TAPDYN_PRECOMPILED_HEADERS
-  "Precompile Eigen, CLI11, Boost.Odeint (and Catch2 for tests) for the tool and the tests"
+  "Precompile Eigen, CLI11 and Boost.Odeint for the tool's translation units"
   ${_tapdyn_pch_default})
 
 # tapdyn_precompile(<target> [TESTS] [REUSE_FROM <target>])

@@ -10,14 +10,6 @@ function(tapdyn_add_tests module)
   set(target tapdyn_${module}_tests)
   add_executable(${target} ${ARG_SOURCES})
   target_link_libraries(${target} PRIVATE tapdyn_test_main ${ARG_LIBS} tapdyn::warnings)
-  # One precompiled header for every test executable (cmake/TapdynPch.cmake), built with the first.
-  get_property(pch_owner GLOBAL PROPERTY TAPDYN_TEST_PCH)
-  if(pch_owner)
-    tapdyn_precompile(${target} REUSE_FROM ${pch_owner})
-  else()
-    tapdyn_precompile(${target} TESTS)
-    set_property(GLOBAL PROPERTY TAPDYN_TEST_PCH ${target})
-  endif()
   # Register only the tiers that the sources use (an empty tier makes catch_discover_tests
   # warn "contains no tests!" on every build).
   set(tags "")
