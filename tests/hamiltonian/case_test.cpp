@@ -3,7 +3,7 @@
 // flags with a case file (by which flags were given, not by comparing with defaults).
 #include <fstream>
 
-#include "pipeline/support.hpp"
+#include "support/files.hpp"
 #include "support/catch.hpp"
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/hamiltonian/case.hpp"
