@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # Modules form a DAG (docs/design.md): core <- maps, flows, dem, bsr, hamiltonian;
 # analysis sees only core's concepts; app (the application layer: run by name, write, plot)
-# may use all of them and nothing depends on it but tools/.
+# may use all of them and nothing depends on it but tools/. bihamiltonian uses core and hamiltonian.
 add_subdirectory(core)
 add_subdirectory(maps)
 add_subdirectory(flows)
@@ -9,4 +9,5 @@ add_subdirectory(analysis)
 add_subdirectory(dem)
 add_subdirectory(hamiltonian)
 add_subdirectory(bsr)
+add_subdirectory(bihamiltonian)
 add_subdirectory(app)

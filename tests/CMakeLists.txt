@@ -85,3 +85,11 @@ tapdyn_add_tests(flows
   SOURCES flows/systems_test.cpp flows/poincare_test.cpp flows/lyapunov_test.cpp
           flows/dimension_test.cpp flows/catalogue_test.cpp
   LIBS tapdyn::flows tapdyn::analysis tapdyn::maps)
+tapdyn_add_tests(bihamiltonian
+  SOURCES bihamiltonian/poisson_test.cpp bihamiltonian/toda_test.cpp bihamiltonian/calogero_moser_test.cpp
+          bihamiltonian/kdv_test.cpp bihamiltonian/canonical_test.cpp bihamiltonian/cli_test.cpp
+  LIBS tapdyn::bihamiltonian tapdyn::hamiltonian tapdyn::core)
+target_compile_definitions(tapdyn_bihamiltonian_tests PRIVATE
+  TAPDYN_EXE="$<TARGET_FILE:tapdyn>"
+  TAPDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(tapdyn_bihamiltonian_tests tapdyn)

@@ -15,6 +15,7 @@ add_executable(tapdyn
   hamiltonian.cpp
   invariants.cpp
   poincare.cpp
-  dimension.cpp)
-target_link_libraries(tapdyn PRIVATE tapdyn::app tapdyn::dem tapdyn::bsr tapdyn::hamiltonian tapdyn::flows GSL::gsl tapdyn::warnings)
+  dimension.cpp
+  bihamiltonian.cpp)
+target_link_libraries(tapdyn PRIVATE tapdyn::app tapdyn::dem tapdyn::bsr tapdyn::hamiltonian tapdyn::bihamiltonian tapdyn::flows GSL::gsl tapdyn::warnings)
 install(TARGETS tapdyn RUNTIME DESTINATION bin)
