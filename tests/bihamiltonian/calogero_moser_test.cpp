@@ -40,8 +40,8 @@ TEST_CASE("Calogero-Moser: canonical flow of I2 is Newton's law with the 1/r^2 r
     double a = 0.0;
     for (int k = 0; k < n; ++k)
       if (k != j) a += 2.0 * g * g / std::pow(x(j) - x(k), 3);
-    CHECK(f(j) == Catch::Approx(x(n + j)).margin(1e-14));
-    CHECK(f(n + j) == Catch::Approx(a).epsilon(1e-13));  // round-off of an n-term sum
+    CHECK_THAT(f(j), Catch::Matchers::WithinAbs(x(n + j), 1e-14));
+    CHECK_THAT(f(n + j), Catch::Matchers::WithinRel(a, 1e-13));  // round-off of an n-term sum
   }
   // The gradients of I_k agree with central differences (house tolerance 1e-6).
   for (const auto& h : sys.functions) {

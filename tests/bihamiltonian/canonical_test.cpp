@@ -36,7 +36,7 @@ TEST_CASE("vortices: {Q, P} = sum of gamma, so the impulses are not in involutio
   const Eigen::VectorXd z = sys.sample(5);
   const Eigen::MatrixXd p = sys.structures[0].matrix(z);
   const double qp = gradient(sys.functions[2], z).dot(p * gradient(sys.functions[3], z));
-  CHECK(qp == Catch::Approx(3.75).epsilon(1e-15));  // Σγ exactly (up to one rounding per term)
+  CHECK_THAT(qp, Catch::Matchers::WithinRel(3.75, 1e-15));  // Σγ exactly (up to one rounding per term)
   // And the weighted bracket reproduces lib/hamiltonian's vortex velocities.
   tapdyn::hamiltonian::PointVortices pv;
   pv.gamma = {1.0, 1.25, 1.5};

@@ -44,7 +44,8 @@ TEST_CASE("KdV: Lenard relation B0 dH_(k+1) = B1 dH_k, k = 0, 1, 2, and both-bra
 }
 
 TEST_CASE("KdV: Lenard relation holds pointwise on smooth non-band-limited data (u = 0.2 exp(sin x))", "[physics]") {
-  const int n = 128;
+  // n = 64: the coefficients of exp(4 sin x) (the highest power met) fall below 1e-25 by mode 32.
+  const int n = 64;
   const double l = 2.0 * std::numbers::pi;
   auto sys = kdv(n, l);
   sys.sample = [n, l](std::uint64_t seed) {

@@ -10,20 +10,21 @@
 using namespace tapdyn::bihamiltonian;
 
 namespace {
-// so(3)* Lie–Poisson structure P(x) = [[0, x3, −x2], [−x3, 0, x1], [x2, −x1, 0]] (rigid body;
-// Jacobi holds since so(3) is a Lie algebra); `c` ≠ 1 scales one entry and breaks it.
+// so(3)* Lie–Poisson structure (rigid body): P_ij = ε_ijk v_k with v = x; in R³ the Jacobi
+// identity is v·curl v = 0, true for v = x. `c` ≠ 0 adds a rotation, v = (x1 − c x2, x2 + c x1, x3),
+// with v·curl v = 2c x3 ≠ 0: a skew field that is not Poisson.
 struct Rigid {
-  double c = 1.0;
+  double c = 0.0;
   template <class V>
   auto operator()(const V& x) const {
     using T = typename V::Scalar;
     Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> m = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>::Zero(3, 3);
+    m(1, 2) = T(x(0) - c * x(1));
+    m(2, 0) = T(x(1) + c * x(0));
     m(0, 1) = x(2);
-    m(1, 0) = -x(2);
-    m(0, 2) = T(-c * x(1));
-    m(2, 0) = T(c * x(1));
-    m(1, 2) = x(0);
-    m(2, 1) = -x(0);
+    m(2, 1) = -m(1, 2);
+    m(0, 2) = -m(2, 0);
+    m(1, 0) = -m(0, 1);
     return m;
   }
 };
@@ -39,13 +40,13 @@ TEST_CASE("Jacobi checker: so(3) passes, a broken coefficient fails", "[unit]") 
   const auto good = automatic_structure("so3", 3, Rigid{});
   CHECK(skew_residual(good, points()) == 0.0);
   CHECK(jacobi_residual(good, points()) <= exact);
-  // c = 1.1: J^{012} = x·(something) of order 0.1 of its terms, ≥ 1e10 over round-off.
-  const auto bad = automatic_structure("so3 broken", 3, Rigid{1.1});
+  // c = 0.1: J^{012} ∝ 2c x3, about 0.1 of its terms, ≥ 1e10 over round-off.
+  const auto bad = automatic_structure("so3 broken", 3, Rigid{0.1});
   CHECK(jacobi_residual(bad, points()) > 1e-2);
 }
 
 TEST_CASE("AD derivatives agree with finite differences; the FD fallback is used when none are given", "[unit]") {
-  const auto ad = automatic_structure("so3", 3, Rigid{1.3});
+  const auto ad = automatic_structure("so3 broken", 3, Rigid{0.3});
   PoissonStructure fd = ad;
   fd.derivatives = nullptr;
   fd.source = DerivativeSource::finite_difference;
