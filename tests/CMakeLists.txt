@@ -87,7 +87,8 @@ tapdyn_add_tests(flows
   LIBS tapdyn::flows tapdyn::analysis tapdyn::maps)
 tapdyn_add_tests(bihamiltonian
   SOURCES bihamiltonian/poisson_test.cpp bihamiltonian/toda_test.cpp bihamiltonian/calogero_moser_test.cpp
-          bihamiltonian/kdv_test.cpp bihamiltonian/canonical_test.cpp bihamiltonian/cli_test.cpp
+          bihamiltonian/kdv_test.cpp bihamiltonian/canonical_test.cpp bihamiltonian/bsr_elastic_test.cpp
+          bihamiltonian/cli_test.cpp
   LIBS tapdyn::bihamiltonian tapdyn::hamiltonian tapdyn::core)
 target_compile_definitions(tapdyn_bihamiltonian_tests PRIVATE
   TAPDYN_EXE="$<TARGET_FILE:tapdyn>"

@@ -67,6 +67,8 @@ CheckedSystem bsr_elastic(int n_spheres, int cells_per_sphere, double compressio
     for (int i = 0; i < lat.cells; ++i) v += z(lat.cells + i);
     return v;
   }));
+  // Σ|p_i|: the total momentum of the initial data is 0, so its drift is judged against the momenta it sums.
+  s.functions.back().magnitude = [lat](const Eigen::VectorXd& z) { return z.tail(lat.cells).cwiseAbs().sum(); };
   // Candidate higher invariants: the energies of the normal modes of the all-contacts-closed ring,
   // E_m = |p̂_m|²/(2μ) + ½ω_m² μ |x̂_m|² (real Fourier modes of the displacements). They are exact
   // invariants of the linear ring; whether the lattice keeps them is what the check measures.
@@ -83,7 +85,8 @@ CheckedSystem bsr_elastic(int n_spheres, int cells_per_sphere, double compressio
     const double w2 = 2.0 * stiff / lat.mu * (1.0 - std::cos(2.0 * std::numbers::pi * mode / cells));
     s.functions.push_back(automatic_function("E" + std::to_string(mode), [lat, c, sn, w2, spacing, nyquist](const auto& z) {
       using T = typename std::decay_t<decltype(z)>::Scalar;
-      T qc = T(0.0), qs = T(0.0), pc = T(0.0), ps = T(0.0);
+      const T zero = 0.0 * z(0);  // a zero carrying a (zero) derivative vector of the right size for AD
+      T qc = zero, qs = zero, pc = zero, ps = zero;
       for (int i = 0; i < lat.cells; ++i) {
         const T u = z(i) - spacing * i;  // displacement from the uniform ring
         qc += c(i) * u;
