@@ -59,15 +59,23 @@ TEST_CASE("KdV: Lenard relation holds pointwise on smooth non-band-limited data 
 }
 
 TEST_CASE("KdV: the soliton conserves H0..H3 along the spectral Gauss-Legendre trajectory", "[physics]") {
-  auto sys = kdv(128, 40.0, 1.0);
-  sys.max_jacobi_samples = 1;
-  const auto r = run_checks(sys, {.samples = 2});
+  const auto sys = kdv(128, 40.0, 1.0);
+  // The trajectory alone (the algebraic checks at n = 128 cost O(n⁴) a point; they run at n = 64 above).
+  const auto c = conservation(sys.structures[0], sys.functions[2], sys.functions, sys.initial, sys.dt, sys.duration);
+  REQUIRE(c.status == tapdyn::Status::ok);
+  REQUIRE(c.drift.size() == 4);
+  for (std::size_t k = 0; k < 4; ++k) {
+    CAPTURE(k, c.drift[k]);
+    CHECK(c.drift[k] <= target);
+  }
+}
+
+TEST_CASE("KdV: B1 truncated to the grid is not a Poisson tensor (reported as INFO)", "[physics]") {
+  const auto r = run_checks(kdv(32), {.samples = 2, .trajectory = false});
   INFO(format_report(r));
-  REQUIRE(r.status == tapdyn::Status::ok);
-  CHECK(tapdyn::testing::count(r, "conservation") == 4);
-  CHECK(worst(r, "conservation") <= target);
-  // The discrete B1 is not a Poisson tensor (truncation): reported as INFO, with an O(1e-2) residual.
-  CHECK(residual(r, "jacobi", "P1(analytic)") > 1e-4);
+  CHECK(residual(r, "jacobi", "P0(analytic)") == 0.0);
+  CHECK(residual(r, "jacobi", "P1(analytic)") > 1e-4);  // measured 2e-2 at n = 128
+  CHECK(r.failures == 0);  // INFO rows are not failures
 }
 
 TEST_CASE("KdV negative control: the 5 of 5u^4 in H3 changed to 4.9 breaks the chain's last link", "[physics]") {
