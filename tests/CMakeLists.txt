@@ -79,7 +79,7 @@ tapdyn_add_tests(hamiltonian
           hamiltonian/physics_test.cpp
   LIBS tapdyn::hamiltonian OpenMP::OpenMP_CXX)
 tapdyn_add_tests(bsr
-  SOURCES bsr/bsr_test.cpp bsr/equilibrium_test.cpp bsr/compare_test.cpp
+  SOURCES bsr/bsr_test.cpp bsr/equilibrium_test.cpp bsr/compare_test.cpp bsr/lagrangian_test.cpp
   LIBS tapdyn::bsr tapdyn::dem tapdyn::core)
 tapdyn_add_tests(flows
   SOURCES flows/systems_test.cpp flows/poincare_test.cpp flows/lyapunov_test.cpp

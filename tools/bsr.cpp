@@ -21,13 +21,14 @@ cli::Subcommand add_bsr(CLI::App& app) {
   return {sub, [f]() {
             dem::DemCase c = f->case_file.empty() ? dem::DemCase{} : dem::load_case(f->case_file);
             for (const auto& s : f->sets) dem::apply_setting(c, s);
+            f->finish();
             const bsr::CaseSetup setup = bsr::build(c, f->options);
             const std::filesystem::path dir(f->dir);
             std::error_code ec;
             std::filesystem::create_directories(dir, ec);
             if (ec) throw IoError("cannot create output directory '" + f->dir + "': " + ec.message());
             check_writable((dir / "markers.dat").string(), "output directory");
-            const bsr::RunResult r = bsr::run(setup.params, setup.initial, setup.options);
+            const bsr::RunResult r = bsr::run_case(setup);
             std::cout << bsr::summary(setup, r);
             Provenance p{"bsr", cli::command_line(), {}, {}};
             bsr::describe(c, setup, r, p);

@@ -16,6 +16,12 @@ struct BsrCaseFlags {
   std::vector<std::string> sets;
   std::string dir;
   bsr::CaseOptions options;
+  std::string scheme = "eulerian", closure = "contact";
+  /// Parses the text flags into `options` (InvalidArgument naming the flag).
+  void finish() {
+    options.scheme = bsr::parse_scheme(scheme, "--scheme");
+    options.closure = bsr::lagrangian::parse_closure(closure, "--closure");
+  }
 };
 
 inline void add_bsr_case_flags(CLI::App& sub, BsrCaseFlags& f) {
@@ -23,9 +29,18 @@ inline void add_bsr_case_flags(CLI::App& sub, BsrCaseFlags& f) {
       ->type_name("FILE");
   sub.add_option("--set", f.sets, "KEY=VALUE: override a case key (repeatable)")->type_name("KEY=VALUE");
   sub.add_option("-o,--output", f.dir, "output directory (created if missing)")->required()->type_name("DIR");
-  sub.add_option("--m0", f.options.m0, "kernel factor m0 (dimensionless; compare --fit-m0: the fit's start); 0: the hydrostatic value");
-  sub.add_option("--cells-per-radius", f.options.cells_per_radius, "grid cells per sphere radius (default 5)");
-  sub.add_option("--courant", f.options.courant, "Courant number, in (0, 1] (default 0.5)");
+  sub.add_option("--scheme", f.scheme, "eulerian (the paper's central scheme, default) or lagrangian (mass coordinates, docs/bsr.md)")
+      ->type_name("NAME");
+  sub.add_option("--closure", f.closure,
+                 "lagrangian scheme: contact (P = K1 (d - 1/rho)+, default) or kernel (eq. 8); eulerian: always kernel")
+      ->type_name("NAME");
+  sub.add_option("--cells-per-sphere", f.options.cells_per_sphere, "lagrangian scheme: cells per sphere q (default 4)");
+  sub.add_option("--m0", f.options.m0,
+                 "stiffness divisor m0 (dimensionless; compare --fit-m0: the fit's start); 0: derived (kernel: the "
+                 "hydrostatic value; contact: 1)");
+  sub.add_option("--cells-per-radius", f.options.cells_per_radius, "eulerian scheme: grid cells per sphere radius (default 5)");
+  sub.add_option("--courant", f.options.courant,
+                 "Courant number, in (0, 1]; 0: the scheme's default (eulerian 0.5, lagrangian 0.25: dt = C (d/q)/c)");
   sub.add_option("--height", f.options.height, "grid top (cm); 0: N d + 2 cm");
   sub.add_option("--dissipation-velocity", f.options.dissipation_velocity,
                  "v_D (cm/s) of the smoothed switch (default 0.1)");

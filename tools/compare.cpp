@@ -33,6 +33,7 @@ cli::Subcommand add_compare(CLI::App& app) {
   return {sub, [f]() {
             dem::DemCase c = f->case_file.empty() ? dem::DemCase{} : dem::load_case(f->case_file);
             for (const auto& s : f->sets) dem::apply_setting(c, s);
+            f->finish();
             if (f->plot) require_gnuplot();
             const std::filesystem::path dir(f->dir);
             check_output_directory(f->dir);

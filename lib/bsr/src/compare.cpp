@@ -48,7 +48,7 @@ RunResult run_bsr(CaseSetup& s, double interval, double last) {
   s.options.output_interval = interval;
   s.options.duration = last;
   s.options.record_fields = false;
-  return run(s.params, s.initial, s.options);
+  return run_case(s);
 }
 
 /// Sum of squared differences (cm²) over the first `rows` rows, and the count of rows compared.

@@ -14,6 +14,7 @@ CaseSetup build(const dem::DemCase& c, const CaseOptions& o) {
     throw InvalidArgument("initial_gap = " + format_double(c.initial_gap) +
                           "; the BSR model starts from a packed column at rest: must be 0");
   CaseSetup s;
+  s.scheme = o.scheme;
   s.n_spheres = c.n_spheres;
   BsrParams& p = s.params;
   p.diameter = c.diameter;
@@ -31,8 +32,35 @@ CaseSetup build(const dem::DemCase& c, const CaseOptions& o) {
   if (o.m0 < 0.0) throw InvalidArgument("m0 = " + format_double(o.m0) + "; must be >= 0 (0: hydrostatic)");
   s.options.duration = c.duration;
   s.options.output_interval = c.output_interval;
-  s.options.courant = o.courant;
+  // Courant 0: the scheme's default (Eulerian 0.5; Lagrangian 0.25, docs/bsr.md: at 0.5 a column
+  // bouncing on a stiff wall gained energy through the contact switching).
+  s.options.courant = o.courant > 0.0 ? o.courant : (o.scheme == Scheme::lagrangian ? 0.25 : 0.5);
+  if (o.courant < 0.0) throw InvalidArgument("courant = " + format_double(o.courant) + "; must be in (0, 1] (0: the scheme's default)");
   validate(s.options);
+  if (o.scheme == Scheme::lagrangian) {
+    lagrangian::Params& l = s.lparams;
+    l.n_spheres = c.n_spheres;
+    l.diameter = c.diameter;
+    l.density = c.density;
+    l.k1 = c.k1;
+    l.restitution = c.restitution;
+    l.gravity = c.gravity;
+    l.closure = o.closure;
+    l.cells_per_sphere = o.cells_per_sphere;
+    l.dissipation_velocity = o.dissipation_velocity;
+    l.floor_motion = d.params.floor;
+    l.m0 = o.m0 > 0.0 ? o.m0 : (o.closure == lagrangian::Closure::kernel ? lagrangian::hydrostatic_m0(l) : 1.0);
+    lagrangian::validate(l);
+    p.m0 = l.m0;
+    s.linitial = lagrangian::initial_state(l);
+    if (o.closure == lagrangian::Closure::kernel && o.relax) {
+      s.lrelax = lagrangian::relax(l, s.linitial);
+      if (s.lrelax.status == Status::non_finite)
+        throw InvalidArgument("m0 = " + format_double(l.m0) + ": the static column does not relax; choose another m0");
+      s.linitial = s.lrelax.state;
+    }
+    return s;
+  }
   s.initial = initial_state(p, c.n_spheres);
   if (o.relax) {
     s.relaxation = relax_column(p, s.initial, RelaxOptions{});
@@ -44,6 +72,35 @@ CaseSetup build(const dem::DemCase& c, const CaseOptions& o) {
   return s;
 }
 
+std::string to_string(Scheme s) { return s == Scheme::lagrangian ? "lagrangian" : "eulerian"; }
+Scheme parse_scheme(const std::string& text, const std::string& what) {
+  if (text == "lagrangian") return Scheme::lagrangian;
+  if (text == "eulerian") return Scheme::eulerian;
+  throw InvalidArgument(what + " = '" + text + "'; must be lagrangian or eulerian");
+}
+
+RunResult run_case(const CaseSetup& s, std::vector<lagrangian::TapEvents>* events) {
+  if (s.scheme == Scheme::eulerian) return run(s.params, s.initial, s.options);
+  lagrangian::RunOptions o;
+  o.duration = s.options.duration;
+  o.output_interval = s.options.output_interval;
+  o.courant = s.options.courant;
+  const lagrangian::RunResult l = lagrangian::run(s.lparams, s.linitial, o);
+  RunResult r;
+  r.status = l.status;
+  r.message = l.message;
+  r.steps = l.steps;
+  r.cells = l.cells;
+  r.wall_seconds = l.wall_seconds;
+  r.times = l.times;
+  r.floor_y = l.floor_y;
+  r.markers = l.centres;
+  r.ke = l.ke;
+  r.mass.assign(l.times.size(), static_cast<double>(s.lparams.n_spheres));
+  if (events) *events = l.events;
+  return r;
+}
+
 void describe(const dem::DemCase& c, const CaseSetup& s, const RunResult& r, Provenance& p) {
   dem::DemCase copy = c;
   dem::visit_fields(copy, [&p](std::string_view name, auto& ref, const char*) {
@@ -52,6 +109,24 @@ void describe(const dem::DemCase& c, const CaseSetup& s, const RunResult& r, Pro
     else if constexpr (std::is_same_v<T, bool>) p.add(std::string(name), std::string(ref ? "true" : "false"));
     else p.add(std::string(name), ref);
   });
+  p.add("bsr.scheme", to_string(s.scheme));
+  if (s.scheme == Scheme::lagrangian) {
+    p.add("bsr.closure", lagrangian::to_string(s.lparams.closure));
+    p.add("bsr.cells_per_sphere", s.lparams.cells_per_sphere);
+    p.add("bsr.m0", s.lparams.m0);
+    p.add("bsr.courant", s.options.courant);
+    p.add("bsr.dissipation_velocity", s.lparams.dissipation_velocity);
+    p.add("bsr.sound_speed", s.lparams.sound_speed());
+    if (s.lrelax.status != Status::not_run) {
+      p.add("bsr.relax_status", std::string(to_string(s.lrelax.status)));
+      p.add("bsr.relax_change_over_d", s.lrelax.change);
+    }
+    p.add("status", std::string(to_string(r.status)));
+    p.add("message", r.message);
+    p.add("steps", r.steps);
+    p.note("BSR model in mass coordinates (velocity Verlet + split Walton-Braun impulses); docs/bsr.md");
+    return;
+  }
   p.add("bsr.m0", s.params.m0);
   p.add("bsr.cells_per_radius", s.params.cells_per_radius);
   p.add("bsr.cell", s.params.cell());

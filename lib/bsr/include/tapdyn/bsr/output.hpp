@@ -5,16 +5,27 @@
 #include <vector>
 
 #include "tapdyn/bsr/bsr.hpp"
+#include "tapdyn/bsr/lagrangian.hpp"
 #include "tapdyn/core/table.hpp"
 #include "tapdyn/dem/case.hpp"
 
 namespace tapdyn::bsr {
 
+/// Which solver runs the case: the mass-coordinate column (lagrangian.hpp) or the
+/// paper's Eulerian central scheme (bsr.hpp, the default).
+enum class Scheme { lagrangian, eulerian };
+std::string to_string(Scheme s);
+/// Parses "lagrangian" or "eulerian"; throws InvalidArgument naming `what`.
+Scheme parse_scheme(const std::string& text, const std::string& what);
+
 /// Settings of the continuum run that a DEM case does not have.
 struct CaseOptions {
-  double m0 = 0.0;                     ///< kernel factor; 0: hydrostatic_m0 (column height N d)
+  Scheme scheme = Scheme::eulerian;  // the Lagrangian scheme misses the issue-15 targets (docs/validation.md), so not the default
+  lagrangian::Closure closure = lagrangian::Closure::contact;  ///< Lagrangian scheme only (Eulerian: kernel)
+  long long cells_per_sphere = 4;      ///< Lagrangian scheme: cells per sphere q
+  double m0 = 0.0;                     ///< stiffness divisor; 0: derived (kernel: hydrostatic_m0, column height N d; contact: 1)
   long long cells_per_radius = 5;      ///< r/h
-  double courant = 0.5;                ///< Courant number of the step
+  double courant = 0.0;                ///< Courant number of the step; 0: the scheme's default (Eulerian 0.5, Lagrangian 0.25)
   double height = 0.0;                 ///< grid top (cm); 0: N d + 2 cm
   double dissipation_velocity = 0.1;   ///< v_D (cm/s); 0.1, as BsrParams: bulk sloshing damped (docs/bsr.md)
   bool relax = true;                   ///< start from the relaxed static equilibrium (relax_column), not from ρ0 (H)
@@ -31,7 +42,11 @@ void visit_fields(CaseOptions& o, V&& v) {
 }
 
 struct CaseSetup {
-  BsrParams params;
+  Scheme scheme = Scheme::eulerian;
+  lagrangian::Params lparams;      ///< Lagrangian scheme
+  lagrangian::State linitial;
+  lagrangian::RelaxResult lrelax;  ///< kernel closure: the relaxed start (status not_run otherwise)
+  BsrParams params;                ///< Eulerian scheme (diameter, m0 and the case's physics also for the Lagrangian)
   BsrState initial;
   RunOptions options;
   long long n_spheres = 0;
@@ -40,6 +55,10 @@ struct CaseSetup {
 /// Builds the continuum run of a case (the DEM's validation applies: InvalidArgument naming the key).
 /// The BSR column starts packed and at rest: a case with initial_gap != 0 is refused (InvalidArgument).
 CaseSetup build(const dem::DemCase& c, const CaseOptions& o);
+
+/// Runs the case with its scheme. For the Lagrangian scheme the result holds the sphere centres as
+/// markers, the lab kinetic energy and mass N; `events` (if given) gets the per-tap events.
+RunResult run_case(const CaseSetup& s, std::vector<lagrangian::TapEvents>* events = nullptr);
 
 /// Adds the case, the solver settings and the references to a provenance block.
 void describe(const dem::DemCase& c, const CaseSetup& s, const RunResult& r, Provenance& p);
