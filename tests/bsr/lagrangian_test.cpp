@@ -99,20 +99,25 @@ TEST_CASE("lagrangian: elastic, no gravity, no floor: momentum exact, energy bou
       pmax = std::max(pmax, std::abs(lg::total_momentum(s)));
     }
     INFO(lg::to_string(c) << ": energy error " << worst << ", momentum " << pmax);
-    WARN(lg::to_string(c) << ": rel energy error " << worst << " momentum " << pmax << " scale "
-                          << max_abs_momentum_scale(p, s));
+    // Pairwise forces and impulses: the total momentum (0 at the start) moves by round-off only
+    // (measured 3e-16 / 3e-15 g cm/s against momenta ~0.03-0.1).
     CHECK(pmax <= 1e-12 * max_abs_momentum_scale(p, s) * static_cast<double>(s.x.size()));
-    CHECK(worst < 1.0);
+    // Bonds open and close here (free ends), so H is conserved only to O((omega dt)^2) and bounded:
+    // measured 1.3e-4 (contact), 1.5e-5 (kernel) over 2e4 steps at Courant 0.5.
+    CHECK(worst <= 1e-3);
   }
 }
 
 TEST_CASE("lagrangian: confined elastic column, all contacts closed: Verlet's shadow energy to round-off",
           "[physics]") {
+  // No gravity, no tap, e = 1: a column compressed between the floor mirror and a top wall (strain
+  // 1e-3 plus a bump of 2e-4, so every bond stays closed and the force is linear in x). Velocity
+  // Verlet then conserves H - (dt^2/8) |grad V|^2/mu exactly; the only error is round-off.
   lg::Params p = fig4(lg::Closure::contact, 8);
   p.restitution = 1.0;
   p.gravity = 0.0;
-  p.top_wall = 2.0 * (1.0 - 1e-3);
   lg::State s = compressed(p, 1e-3, 2e-4);
+  p.top_wall = s.x.back() + 0.5 * (p.diameter / 8.0) * (1.0 - 1e-3);
   const double dt = lg::time_step(p, s, 0.5);
   const double h0 = lg::hamiltonian(p, s.x, s.p), s0 = lg::shadow_energy(p, s, dt);
   double wh = 0.0, ws = 0.0;
@@ -123,6 +128,102 @@ TEST_CASE("lagrangian: confined elastic column, all contacts closed: Verlet's sh
       ws = std::max(ws, std::abs(lg::shadow_energy(p, s, dt) - s0) / s0);
     }
   }
-  WARN("H rel error " << wh << " shadow " << ws);
+  INFO("relative error of H " << wh << ", of the shadow energy " << ws);
+  // The issue's target 1e-10 over 1e5 steps, on the quantity Verlet conserves (measured 2e-14..1e-13).
   CHECK(ws <= 1e-10);
+  // H itself oscillates by O((omega dt)^2) at Courant 0.5, bounded (measured ~3e-3); 1e-2 is the
+  // (omega dt)^2/8 = 1/8 bound of the stiffest mode scaled by its tiny share of the energy.
+  CHECK(wh <= 1e-2);
+}
+
+TEST_CASE("lagrangian: the static column on a fixed floor stays put (contact closure)", "[physics]") {
+  // The initial state is the closure's exact discrete equilibrium, so any drift is round-off.
+  lg::Params p = fig4(lg::Closure::contact, 4);
+  lg::State s = lg::initial_state(p);
+  const auto c0 = lg::sphere_centres(p, s);
+  lg::RunOptions o;
+  o.duration = 0.05;  // the [.slow] version runs the 1 s of the target
+  o.output_interval = 0.01;
+  const lg::RunResult r = lg::run(p, s, o);
+  REQUIRE(r.status == tapdyn::Status::ok);
+  const auto c1 = lg::sphere_centres(p, r.final_state);
+  double drift = 0.0;
+  for (std::size_t k = 0; k < c0.size(); ++k) drift = std::max(drift, std::abs(c1[k] - c0[k]));
+  INFO("drift " << drift / p.diameter << " d");
+  CHECK(drift <= 1e-9 * p.diameter);  // round-off of forces ~1e2 dyn on 2.6e-3 g over 1e5 steps; measured 0
+}
+
+TEST_CASE("lagrangian: static column over 1 s (target <= 0.01 d)", "[.slow][physics]") {
+  lg::Params p = fig4(lg::Closure::contact, 4);
+  lg::State s = lg::initial_state(p);
+  const auto c0 = lg::sphere_centres(p, s);
+  lg::RunOptions o;
+  o.duration = 1.0;
+  o.output_interval = 0.1;
+  const lg::RunResult r = lg::run(p, s, o);
+  REQUIRE(r.status == tapdyn::Status::ok);
+  const auto c1 = lg::sphere_centres(p, r.final_state);
+  double drift = 0.0;
+  for (std::size_t k = 0; k < c0.size(); ++k) drift = std::max(drift, std::abs(c1[k] - c0[k]));
+  CHECK(drift <= 0.01 * p.diameter);
+}
+
+TEST_CASE("lagrangian: a pulse crosses the column at the contact closure's sound speed", "[physics]") {
+  // e = 1, no gravity; the column precompressed by 1e-3 between the floor and a wall (contacts stay
+  // closed). A velocity bump at mid-column splits into two halves moving at dM/dt = sqrt(K1/m)
+  // spheres/s, i.e. c = s0 sqrt(K1/m) cm/s with s0 = d (1 - 1e-3) the lab spacing.
+  const long long q = 8;
+  lg::Params p = fig4(lg::Closure::contact, q);
+  p.restitution = 1.0;
+  p.gravity = 0.0;
+  p.n_spheres = 40;
+  lg::State s = compressed(p, 1e-3, 0.0);
+  p.top_wall = s.x.back() + 0.5 * (p.diameter / static_cast<double>(q)) * (1.0 - 1e-3);
+  const double M0 = 20.0, w = 1.5;  // bump centre and width (spheres)
+  auto mass_of = [q](std::size_t i) { return (static_cast<double>(i) + 0.5) / static_cast<double>(q); };
+  for (std::size_t i = 0; i < s.x.size(); ++i)
+    s.p[i] = p.cell_mass() * 1.0 * std::exp(-std::pow((mass_of(i) - M0) / w, 2));  // 1 cm/s peak
+  const double cm = std::sqrt(p.k1 / p.sphere_mass());  // spheres/s
+  const double T = 10.0 / cm;                             // the upper half travels 10 spheres
+  const double dt = T / std::ceil(T / lg::time_step(p, s, 0.5));
+  for (double t = 0.0; t < T - 0.5 * dt; t += dt) lg::step(p, s, dt);
+  // Centroid (in M) of the kinetic energy above M0: it moves at the group velocity.
+  double e = 0.0, em = 0.0;
+  for (std::size_t i = 0; i < s.x.size(); ++i)
+    if (mass_of(i) > M0) {
+      e += s.p[i] * s.p[i];
+      em += s.p[i] * s.p[i] * mass_of(i);
+    }
+  const double speed = (em / e - M0) / T * p.diameter * (1.0 - 1e-3);
+  const double c = p.diameter * (1.0 - 1e-3) * cm;
+  INFO("measured " << speed << " cm/s, analytic " << c);
+  // Lattice dispersion for a bump of 1.5 spheres = 12 cells: group-velocity deficit ~ (k h)^2/8 with
+  // k h ~ 1/12: 1e-3; plus the energy of the lower half left above M0 at T: 2e-3 allows both.
+  CHECK(std::abs(speed - c) <= 2e-3 * c);
+  CHECK(std::abs(c - p.sound_speed() * (1.0 - 1e-3)) <= 1e-12 * c);  // c = d sqrt(K1/m) at m0 = 1
+}
+
+TEST_CASE("lagrangian: binary restitution of the Walton-Braun weights", "[physics]") {
+  // Two spheres (q = 1: two cells), no floor, no gravity, approaching at 12.6 cm/s: weight 1 while
+  // approaching, e^2 while separating, so the rebound speed is e times the approach speed.
+  for (auto c : {lg::Closure::contact, lg::Closure::kernel})
+    for (double e : {0.5, 0.9, 0.98}) {
+      lg::Params p;
+      p.closure = c;
+      p.n_spheres = 2;
+      p.cells_per_sphere = 1;
+      p.floor = false;
+      p.gravity = 0.0;
+      p.restitution = e;
+      p.dissipation_velocity = 0.0;  // the sign function: e exactly
+      lg::State s;
+      s.x = {1.0, 1.0 + p.diameter + 1e-3};
+      s.p = {0.5 * 12.6 * p.cell_mass(), -0.5 * 12.6 * p.cell_mass()};
+      const double dt = lg::time_step(p, s, 0.05);
+      for (int k = 0; k < 400000 && s.x[1] - s.x[0] < p.diameter + 2e-3; ++k) lg::step(p, s, dt);
+      const double rel = (s.p[1] - s.p[0]) / p.cell_mass();
+      INFO(lg::to_string(c) << " e = " << e << ": rebound " << rel << " cm/s");
+      // Splitting error O(dt) on a contact of ~(pi/omega)/dt = 60 steps: measured within 1e-3.
+      CHECK(rel / 12.6 == Approx(e).epsilon(2e-3));
+    }
 }

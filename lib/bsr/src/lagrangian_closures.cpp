@@ -132,8 +132,12 @@ double stiffness_bound(const Params& p, const std::vector<double>& x, double y0,
   const Law L = law(p);
   const double mu = p.cell_mass();
   if (p.closure == Closure::contact) return 4.0 * L.stiffness() / mu;  // every row: 2 bonds × 2k (floor: 2k + the bond)
-  std::vector<double> row(x.size(), 0.0);
-  visit(p, x, y0, sc, [&](Kind, std::size_t a, std::size_t b, double) {
+  // Kernel: pairs within 1.5 d (cells that close in by d/2 during a step are covered), and at least
+  // one neighbour's worth for every cell (two cells just out of reach would otherwise get Δt = cap).
+  Params wide = p;
+  wide.diameter = 1.5 * p.diameter;
+  std::vector<double> row(x.size(), 2.0 * L.stiffness());
+  visit(wide, x, y0, sc, [&](Kind, std::size_t a, std::size_t b, double) {
     row[a] += 2.0 * L.stiffness();
     if (b != a) row[b] += 2.0 * L.stiffness();
   });
