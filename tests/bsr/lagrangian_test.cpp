@@ -227,3 +227,35 @@ TEST_CASE("lagrangian: binary restitution of the Walton-Braun weights", "[physic
       CHECK(rel / 12.6 == Approx(e).epsilon(2e-3));
     }
 }
+
+TEST_CASE("lagrangian: per-tap events of a column thrown by a half-sine tap", "[physics]") {
+  // a = 0.5 cm, tau = 0.05 s: the floor's velocity jumps to V = a pi/tau = 31.4 cm/s at the start, an
+  // impact on the stiff column, which rebounds at once (as the DEM's does) with about (1 + e) V:
+  // take-off within a few sound crossings (2 cm / 1.95e4 cm/s = 1e-4 s), then a ballistic flight.
+  lg::Params p = fig4(lg::Closure::contact, 2);
+  p.floor_motion.motion = tapdyn::dem::FloorMotion::single_tap;
+  p.floor_motion.amplitude = 0.5;
+  p.floor_motion.duration = 0.05;
+  lg::RunOptions o;
+  o.duration = 0.2;
+  o.output_interval = 0.01;
+  const auto ev = lg::tap_events(p, lg::initial_state(p), o);
+  REQUIRE(ev.size() == 1);
+  const auto& e = ev[0];
+  REQUIRE(e.took_off);
+  REQUIRE(e.reached_apex);
+  REQUIRE(e.landed);
+  const double V = 0.5 * std::numbers::pi / 0.05, g = 981.0;
+  INFO("take-off " << e.t_takeoff << " s, v " << e.v_takeoff << " cm/s; apex " << e.t_apex << " s; impact "
+                   << e.t_impact << " s");
+  CHECK(e.t_takeoff <= 5e-4);
+  // (1 + e) V for a rigid body; the chain keeps a little energy in internal vibration: measured
+  // 61.37 cm/s = 0.986 (1 + e) V; 3 %.
+  CHECK(e.v_takeoff == Approx((1.0 + p.restitution) * V).epsilon(0.03));
+  CHECK(e.t_takeoff < e.t_apex);
+  CHECK(e.t_apex < e.t_impact);
+  // Ballistic flight of the centre of mass (no floor force between take-off and impact): the apex
+  // after v/g and the rise v^2/(2g), to the step and the linear interpolation of the apex.
+  CHECK(e.t_apex - e.t_takeoff == Approx(e.v_takeoff / g).epsilon(1e-3));
+  CHECK(e.y_apex - e.y_takeoff == Approx(e.v_takeoff * e.v_takeoff / (2.0 * g)).epsilon(1e-3));
+}
