@@ -259,3 +259,31 @@ TEST_CASE("lagrangian: per-tap events of a column thrown by a half-sine tap", "[
   CHECK(e.t_apex - e.t_takeoff == Approx(e.v_takeoff / g).epsilon(1e-3));
   CHECK(e.y_apex - e.y_takeoff == Approx(e.v_takeoff * e.v_takeoff / (2.0 * g)).epsilon(1e-3));
 }
+
+TEST_CASE("lagrangian: the kernel closure's static column agrees with the Eulerian solver's", "[physics]") {
+  // Both discretise eq. (8)'s kernel (soft: m0 = m0_hyd) and relax to its static equilibrium, a smooth
+  // profile: the Eulerian mass coordinate at the Lagrangian sphere centres must be k + 1/2.
+  BsrParams e;
+  e.restitution = 0.98;
+  e.dissipation_velocity = 1.0;
+  e.height = 3.0;
+  e.cells_per_radius = 5;
+  e.m0 = hydrostatic_m0(e, 10);
+  const RelaxResult re = relax_column(e, initial_state(e, 10), RelaxOptions{});
+  REQUIRE(re.status == tapdyn::Status::ok);
+  lg::Params p = fig4(lg::Closure::kernel, 8);
+  p.dissipation_velocity = 1.0;
+  const lg::RelaxResult rl = lg::relax(p, lg::initial_state(p));
+  REQUIRE(rl.status == tapdyn::Status::ok);
+  const auto c = lg::sphere_centres(p, rl.state);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    const double m = mass_coordinate(re.state, e, c[k]);
+    worst = std::max(worst, std::abs(m - (static_cast<double>(k) + 0.5)));
+    INFO("sphere " << k << ": centre " << c[k] << " cm, Eulerian M " << m);
+  }
+  INFO("max |M - (k + 1/2)| = " << worst << " spheres");
+  // The two discretisations converge to each other at first order (the Eulerian free-top edge is
+  // O(h), docs/bsr.md): measured 0.023 spheres at (cells per radius 5, q 8) and 0.011 at (8, 16).
+  CHECK(worst <= 0.05);
+}

@@ -58,6 +58,17 @@ struct Stepper {
       s.x[i] += dt * s.p[i] * inv;
     }
     s.t += dt;
+    if (p.floor && p.closure == Closure::kernel) {
+      // The kernel's mirror force vanishes at the floor (σ(0) = 0) and attracts beyond it, so a cell
+      // driven through the floor would be lost; it is reflected instead (the Eulerian solver's
+      // zero-flux floor; energy-neutral on a fixed floor).
+      const double y0 = floor_y(p, s.t), v0 = floor_v(p, s.t);
+      for (std::size_t i = 0; i < s.x.size(); ++i)
+        if (s.x[i] < y0) {
+          s.x[i] = 2.0 * y0 - s.x[i];
+          s.p[i] = 2.0 * p.cell_mass() * v0 - s.p[i];
+        }
+    }
     refresh(s);
     for (std::size_t i = 0; i < s.x.size(); ++i) s.p[i] += 0.5 * dt * f[i];
     half_dissipation(s, 0.5 * dt, true);
@@ -243,8 +254,8 @@ RunResult run(const Params& p, const State& s0, const RunOptions& o) {
   int phase = 2;
   double prev_t = s.t, prev_v = com_velocity(p, s), prev_y = com_height(s);
   auto events = [&]() {
-    const double vc = com_velocity(p, s), yc = com_height(s);
-    if (taps) {
+    if (!taps) return;
+    {
       const double ts = dem::tap_start(p.floor_motion, next_tap);
       if (ts >= 0.0 && ts <= s.t && ts > prev_t - 1e-15) {
         TapEvents e;
@@ -254,7 +265,12 @@ RunResult run(const Params& p, const State& s0, const RunOptions& o) {
         phase = 0;
       }
     }
-    if (!r.events.empty() && phase < 2) {
+    if (r.events.empty() || phase == 2) {
+      prev_t = s.t;
+      return;  // between an impact and the next tap nothing is tracked (the hot path)
+    }
+    const double vc = com_velocity(p, s), yc = com_height(s);
+    {
       TapEvents& e = r.events.back();
       if (phase == 0 && st.floor_force == 0.0 && s.t > e.t_start) {
         e.took_off = true;

@@ -95,6 +95,38 @@ double closure_forces(const Params& p, const std::vector<double>& x, double y0, 
   const Law L = law(p);
   double v = 0.0;
   floor_force = 0.0;
+  if (p.closure == Closure::contact) {
+    // Direct loops over the bonds (the same law as `visit`, without the indirection: the hot path).
+    const std::size_t n = x.size();
+    const double kw = w * L.kb, q = L.q, d = L.d;
+    double e2 = 0.0;  // Σ o² of the bonds
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      const double o = d - q * (x[i + 1] - x[i]);
+      if (o > 0.0) {
+        const double F = kw * o;
+        f[i + 1] += F;
+        f[i] -= F;
+        e2 += o * o;
+      }
+    }
+    v = 0.5 * kw * e2 / q;
+    if (p.floor && n > 0) {
+      const double o = d - 2.0 * q * (x[0] - y0);
+      if (o > 0.0) {
+        floor_force = kw * o;
+        f[0] += floor_force;
+        v += 0.25 * kw * o * o / q;
+      }
+    }
+    if (p.top_wall > 0.0 && n > 0) {
+      const double o = d - 2.0 * q * (p.top_wall - x[n - 1]);
+      if (o > 0.0) {
+        f[n - 1] -= kw * o;
+        v += 0.25 * kw * o * o / q;
+      }
+    }
+    return v;
+  }
   visit(p, x, y0, sc, [&](Kind k, std::size_t a, std::size_t b, double z) {
     const double az = std::abs(z), F = w * L.force(az) * sign(z), E = w * L.energy(az);
     switch (k) {
@@ -155,6 +187,44 @@ void dissipate(const Params& p, const std::vector<double>& x, std::vector<double
   // The switch acts on the closure's overlap rate: contact q·ds/dt (a sphere pair's approach speed),
   // kernel the velocity difference of the pair (as eq. 8).
   const double scale = p.closure == Closure::contact ? static_cast<double>(p.cells_per_sphere) : 1.0;
+  if (p.closure == Closure::contact) {
+    // Direct loops (the hot path): bond i between cells i and i + 1, the floor and top half-bonds.
+    const std::size_t n = x.size();
+    const double q = L.q, d = L.d, kb = L.kb;
+    auto pair_impulse = [&](double o, double wsep) {  // the capped impulse J of a bond with overlap o
+      if (!(o > 0.0)) return 0.0;
+      const double sw = vd > 0.0 ? std::tanh(q * wsep / vd) : sign(wsep);
+      const double cap = 0.5 * mu * std::abs(wsep);
+      return std::clamp(dt * kd * kb * o * sw, -cap, cap);
+    };
+    auto bond = [&](std::size_t i) {
+      const double o = d - q * (x[i + 1] - x[i]);
+      if (!(o > 0.0)) return;
+      const double J = pair_impulse(o, (mom[i + 1] - mom[i]) / mu);
+      mom[i + 1] -= J;
+      mom[i] += J;
+    };
+    auto floor_bond = [&]() {
+      if (!p.floor || n == 0) return;
+      const double o = d - 2.0 * q * (x[0] - y0);
+      mom[0] -= pair_impulse(o, 2.0 * (mom[0] / mu - v0));
+    };
+    auto top_bond = [&]() {
+      if (!(p.top_wall > 0.0) || n == 0) return;
+      const double o = d - 2.0 * q * (p.top_wall - x[n - 1]);
+      mom[n - 1] += pair_impulse(o, -2.0 * mom[n - 1] / mu);
+    };
+    if (!reverse) {
+      for (std::size_t i = 0; i + 1 < n; ++i) bond(i);
+      floor_bond();
+      top_bond();
+    } else {
+      top_bond();
+      floor_bond();
+      for (std::size_t i = n - 1; i-- > 0;) bond(i);
+    }
+    return;
+  }
   struct Item {
     Kind k;
     std::size_t a, b;
