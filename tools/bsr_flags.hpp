@@ -8,6 +8,8 @@
 #include <CLI/CLI.hpp>
 
 #include "tapdyn/bsr/output.hpp"
+#include "tapdyn/core/error.hpp"
+#include "tapdyn/core/number.hpp"
 
 namespace tapdyn::tools {
 
@@ -17,8 +19,13 @@ struct BsrCaseFlags {
   std::string dir;
   bsr::CaseOptions options;
   std::string scheme = "eulerian", closure = "contact";
+  CLI::Option* courant = nullptr;
   /// Parses the text flags into `options` (InvalidArgument naming the flag).
   void finish() {
+    // CaseOptions::courant = 0 means the scheme's default; a value given on the command line must be
+    // a Courant number.
+    if (courant && courant->count() > 0 && !(options.courant > 0.0 && options.courant <= 1.0))
+      throw InvalidArgument("--courant: courant = " + format_double(options.courant) + "; must be in (0, 1]");
     options.scheme = bsr::parse_scheme(scheme, "--scheme");
     options.closure = bsr::lagrangian::parse_closure(closure, "--closure");
   }
@@ -39,8 +46,8 @@ inline void add_bsr_case_flags(CLI::App& sub, BsrCaseFlags& f) {
                  "stiffness divisor m0 (dimensionless; compare --fit-m0: the fit's start); 0: derived (kernel: the "
                  "hydrostatic value; contact: 1)");
   sub.add_option("--cells-per-radius", f.options.cells_per_radius, "eulerian scheme: grid cells per sphere radius (default 5)");
-  sub.add_option("--courant", f.options.courant,
-                 "Courant number, in (0, 1]; 0: the scheme's default (eulerian 0.5, lagrangian 0.25: dt = C (d/q)/c)");
+  f.courant = sub.add_option("--courant", f.options.courant,
+                 "Courant number, in (0, 1] (default: eulerian 0.5; lagrangian 0.25, dt = C (d/q)/c, c the sound speed in cm/s)");
   sub.add_option("--height", f.options.height, "grid top (cm); 0: N d + 2 cm");
   sub.add_option("--dissipation-velocity", f.options.dissipation_velocity,
                  "v_D (cm/s) of the smoothed switch (default 0.1)");

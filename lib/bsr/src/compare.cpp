@@ -228,6 +228,11 @@ Comparison compare(const dem::DemCase& c, const CaseOptions& o_in, const FitOpti
 }
 
 namespace {
+/// Where m0 came from: fitted, given, or derived (kernel: the hydrostatic value; contact: 1).
+std::string m0_source(const Comparison& r) {
+  if (r.fit.status != Status::not_run) return "fitted";
+  return r.setup.m0_given ? "given" : "derived (no fit)";
+}
 void row(std::string& b, std::initializer_list<double> v) {
   bool first = true;
   for (double x : v) {
@@ -245,6 +250,10 @@ std::vector<std::string> write_comparison(const dem::DemCase& c, const Compariso
   const auto N = static_cast<std::size_t>(c.n_spheres);
   const double d = c.diameter;
   Provenance p = base;
+  p.add("compare.scheme", to_string(r.setup.scheme));
+  p.add("compare.closure", r.setup.scheme == Scheme::lagrangian ? lagrangian::to_string(r.setup.lparams.closure)
+                                                               : std::string("kernel"));
+  p.add("compare.m0_source", m0_source(r));
   p.add("compare.m0", r.setup.params.m0);
   p.add("compare.max_S", r.max_separation);
   p.add("compare.max_S_over_d", r.max_separation / d);
@@ -375,6 +384,11 @@ std::string summary(const Comparison& r) {
   const double d = r.setup.params.diameter;
   std::string t = "compare: DEM " + std::to_string(r.dem.steps) + " steps; BSR " + std::string(to_string(r.bsr.status)) +
                   ": " + r.bsr.message + "\n";
+  t += "  scheme " + to_string(r.setup.scheme) + ", closure " +
+       (r.setup.scheme == Scheme::lagrangian ? lagrangian::to_string(r.setup.lparams.closure) : std::string("kernel")) +
+       (r.setup.scheme == Scheme::lagrangian ? ", " + std::to_string(r.setup.lparams.cells_per_sphere) + " cells per sphere"
+                                             : ", " + std::to_string(r.setup.params.cells_per_radius) + " cells per radius") +
+       ", m0 " + m0_source(r) + "\n";
   t += "  m0 = " + format_double(r.setup.params.m0) + ", max S / d = " + format_double(r.max_separation / d) +
        " at t = " + format_double(r.time_of_max) + " s, misfit (RMS / d) = " + format_double(r.misfit) + "\n";
   t += "  KE/KE_max: max |difference| " + format_double(r.ke_max_difference) + ", RMS " + format_double(r.ke_rms_difference) + "\n";

@@ -115,6 +115,7 @@ void validate(const RunOptions& o) {
   if (!(o.output_interval > 0.0 && std::isfinite(o.output_interval)))
     bad("output_interval", o.output_interval, "must be > 0 (s)");
   if (!(o.courant > 0.0 && o.courant <= 1.0)) bad("courant", o.courant, "must be in (0, 1]");
+  if (!(o.min_flight >= 0.0 && std::isfinite(o.min_flight))) bad("min_flight", o.min_flight, "must be >= 0 (s)");
   if (o.max_steps < 1) bad("max_steps", static_cast<double>(o.max_steps), "must be >= 1");
 }
 
@@ -247,56 +248,72 @@ RunResult run(const Params& p, const State& s0, const RunOptions& o) {
     r.floor_force.push_back(st.floor_force);
   };
   record();
-  // Tap events: taps are entered as their start passes; phases 0 contact, 1 flight, 2 landed.
+  // Tap events (the DEM's definitions, dem::SectionTracker on branch column-map): a separation from
+  // the floor is a flight only if the floor force stays 0 for min_flight (shorter ones are chatter);
+  // the apex is the highest centre of mass of the flight; the impact the first floor contact after
+  // it, which may come after the next tap's start (the flight stays with the tap it started in).
   const bool taps = p.floor && (p.floor_motion.motion == dem::FloorMotion::single_tap ||
                                 p.floor_motion.motion == dem::FloorMotion::periodic);
   long long next_tap = 0;
-  int phase = 2;
-  double prev_t = s.t, prev_v = com_velocity(p, s), prev_y = com_height(s);
+  bool contact = true, candidate = false, flight = false;
+  std::size_t owner = 0;
+  TapEvents pending;
+  double prev_t = s.t;
   auto events = [&]() {
     if (!taps) return;
-    {
-      const double ts = dem::tap_start(p.floor_motion, next_tap);
-      if (ts >= 0.0 && ts <= s.t && ts > prev_t - 1e-15) {
-        TapEvents e;
-        e.tap = next_tap++;
-        e.t_start = ts;
-        r.events.push_back(e);
-        phase = 0;
-      }
-    }
-    if (r.events.empty() || phase == 2) {
-      prev_t = s.t;
-      return;  // between an impact and the next tap nothing is tracked (the hot path)
-    }
-    const double vc = com_velocity(p, s), yc = com_height(s);
-    {
-      TapEvents& e = r.events.back();
-      if (phase == 0 && st.floor_force == 0.0 && s.t > e.t_start) {
-        e.took_off = true;
-        e.t_takeoff = s.t;
-        e.y_takeoff = yc;
-        e.v_takeoff = vc;
-        phase = 1;
-      } else if (phase == 1) {
-        if (!e.reached_apex && prev_v > 0.0 && vc <= 0.0) {
-          const double a = prev_v / (prev_v - vc);
-          e.reached_apex = true;
-          e.t_apex = prev_t + a * (s.t - prev_t);
-          e.y_apex = std::max(prev_y, yc);
-        }
-        if (st.floor_force > 0.0) {
-          e.landed = true;
-          e.t_impact = s.t;
-          e.y_impact = yc;
-          e.v_impact = vc;
-          phase = 2;
-        }
-      }
+    const double ts = dem::tap_start(p.floor_motion, next_tap);
+    if (ts >= 0.0 && ts <= s.t && ts > prev_t - 1e-15) {
+      TapEvents e;
+      e.tap = next_tap++;
+      e.t_start = ts;
+      r.events.push_back(e);
+      if (candidate && !flight) candidate = false;  // an unconfirmed separation does not carry over
     }
     prev_t = s.t;
-    prev_v = vc;
-    prev_y = yc;
+    if (r.events.empty()) return;
+    const bool now = st.floor_force > 0.0;
+    if (!now && !candidate && !flight && contact && !r.events.back().took_off) {  // a candidate take-off (one flight per tap)
+      candidate = true;
+      owner = r.events.size() - 1;
+      pending = TapEvents{};
+      pending.t_takeoff = s.t;
+      pending.y_takeoff = com_height(s);
+      pending.v_takeoff = com_velocity(p, s);
+      pending.t_apex = s.t;
+      pending.y_apex = pending.y_takeoff;
+    }
+    if (candidate || flight) {
+      if (!now) {
+        const double y = com_height(s);
+        if (y > pending.y_apex) {
+          pending.y_apex = y;
+          pending.t_apex = s.t;
+        }
+        if (candidate && s.t - pending.t_takeoff >= o.min_flight) {  // confirmed: a flight
+          flight = true;
+          candidate = false;
+          TapEvents& e = r.events[owner];
+          e.took_off = true;
+          e.t_takeoff = pending.t_takeoff;
+          e.y_takeoff = pending.y_takeoff;
+          e.v_takeoff = pending.v_takeoff;
+        }
+      } else if (candidate) {  // contact again too soon: chatter
+        candidate = false;
+        ++r.events[owner].chatters;
+      } else {  // the flight's impact
+        flight = false;
+        TapEvents& e = r.events[owner];
+        e.reached_apex = true;
+        e.t_apex = pending.t_apex;
+        e.y_apex = pending.y_apex;
+        e.landed = true;
+        e.t_impact = s.t;
+        e.y_impact = com_height(s);
+        e.v_impact = com_velocity(p, s);
+      }
+    }
+    contact = now;
   };
   events();
   const auto start = std::chrono::steady_clock::now();

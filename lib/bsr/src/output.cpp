@@ -15,6 +15,7 @@ CaseSetup build(const dem::DemCase& c, const CaseOptions& o) {
                           "; the BSR model starts from a packed column at rest: must be 0");
   CaseSetup s;
   s.scheme = o.scheme;
+  s.m0_given = o.m0 > 0.0;
   s.n_spheres = c.n_spheres;
   BsrParams& p = s.params;
   p.diameter = c.diameter;
@@ -97,6 +98,7 @@ RunResult run_case(const CaseSetup& s, std::vector<lagrangian::TapEvents>* event
   r.markers = l.centres;
   r.ke = l.ke;
   r.mass.assign(l.times.size(), static_cast<double>(s.lparams.n_spheres));
+  r.events = l.events;
   if (events) *events = l.events;
   return r;
 }
@@ -189,6 +191,28 @@ std::vector<std::string> write_outputs(const CaseSetup& s, const RunResult& r, c
     write_table(dir + "/energy.dat", p, {"t", "ke", "mass"}, body);
     out.push_back(dir + "/energy.dat");
   }
+  if (s.scheme == Scheme::lagrangian) {
+    std::string body;
+    for (const auto& e : r.events) {
+      for (double v : {static_cast<double>(e.tap), e.t_start, static_cast<double>(e.chatters), e.took_off ? 1.0 : 0.0, e.t_takeoff, e.y_takeoff, e.v_takeoff,
+                       e.reached_apex ? 1.0 : 0.0, e.t_apex, e.y_apex, e.landed ? 1.0 : 0.0, e.t_impact, e.y_impact,
+                       e.v_impact}) {
+        append_double(body, v);
+        body += ' ';
+      }
+      body.back() = '\n';
+    }
+    Provenance p = base;
+    p.note("events.dat: per tap, centre of mass at take-off (first zero floor force that lasts >= 5e-4 s, shorter "
+           "separations are chatters), apex (highest point of that flight) and impact (first floor contact after "
+           "it), the DEM's definitions; flags 1/0 say "
+           "whether the event happened; t (s), y (cm, lab), v (cm/s); docs/bsr.md section 6");
+    write_table(dir + "/events.dat", p,
+                {"tap", "t_start", "chatters", "took_off", "t_takeoff", "y_takeoff", "v_takeoff", "reached_apex", "t_apex", "y_apex",
+                 "landed", "t_impact", "y_impact", "v_impact"},
+                body);
+    out.push_back(dir + "/events.dat");
+  }
   if (!r.rho.empty()) {
     const auto nc = static_cast<std::size_t>(r.cells);
     std::string body;
@@ -215,6 +239,17 @@ std::vector<std::string> write_outputs(const CaseSetup& s, const RunResult& r, c
 
 std::string summary(const CaseSetup& s, const RunResult& r) {
   std::string t = "bsr: " + std::string(to_string(r.status)) + ": " + r.message + "\n";
+  if (s.scheme == Scheme::lagrangian) {
+    const auto& l = s.lparams;
+    t += "  lagrangian scheme, " + lagrangian::to_string(l.closure) + " closure, " + std::to_string(r.cells) + " cells (" +
+         std::to_string(l.cells_per_sphere) + " per sphere), m0 = " + format_double(l.m0) + " (" +
+         (s.m0_given ? "given" : "derived") + "), c = " + format_double(l.sound_speed()) + " cm/s, steps " +
+         std::to_string(r.steps) + ", wall " + format_double(r.wall_seconds) + " s\n";
+    if (s.lrelax.status != Status::not_run)
+      t += "  relaxed start: " + std::string(to_string(s.lrelax.status)) + " (centres moved " + format_double(s.lrelax.change) +
+           " d over the last 0.05 s)\n";
+    return t;
+  }
   t += "  cells " + std::to_string(r.cells) + ", h = " + format_double(s.params.cell()) + " cm, m0 = " +
        format_double(s.params.m0) + ", steps " + std::to_string(r.steps) + "\n";
   t += "  wall " + format_double(r.wall_seconds) + " s, cell-steps/s " + format_double(r.cell_steps_per_second()) +

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "tapdyn/bsr/lagrangian.hpp"
 #include "tapdyn/core/status.hpp"
 #include "tapdyn/core/floor.hpp"
 
@@ -143,6 +144,7 @@ struct RunResult {
   std::vector<double> mass;         ///< Σ ρ_i h at output times (number of spheres)
   std::vector<double> rho, u;       ///< rows of n_cells values at output times (u lab frame)
   BsrState final_state;
+  std::vector<lagrangian::TapEvents> events;  ///< per-tap events (the Lagrangian scheme through run_case; empty here)
   double cell_steps_per_second() const;
 };
 

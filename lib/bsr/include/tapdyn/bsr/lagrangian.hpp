@@ -115,13 +115,15 @@ double time_step(const Params& p, const State& s, double courant);
 /// Throws InvalidArgument if dt <= 0.
 void step(const Params& p, State& s, double dt);
 
-/// Per-tap events of the centre of mass (definitions shared with the DEM's, docs/bsr.md): take-off,
-/// the first instant after the tap's start at which the floor force vanishes; apex, the first
-/// maximum of the centre of mass after take-off; impact, the first instant after take-off at which
-/// the floor force is positive again. Times interpolated to the step on which they happen.
+/// Per-tap events of the centre of mass, with the DEM's definitions (dem::SectionTracker, docs/dem.md
+/// "Section events"; docs/bsr.md section 6): take-off, the first step with zero floor force that
+/// starts a flight (the force stays 0 for RunOptions::min_flight; shorter separations are counted as
+/// chatter); apex, the highest centre of mass of that flight; impact, the first step with a positive
+/// floor force after it (possibly after the next tap's start). Times to the step (Δt ≲ 1e-6 s).
 struct TapEvents {
   long long tap = 0;
-  double t_start = 0.0;  ///< tap start (s)
+  double t_start = 0.0;   ///< tap start (s)
+  long long chatters = 0;  ///< separations shorter than min_flight in the tap's window
   bool took_off = false, reached_apex = false, landed = false;
   double t_takeoff = 0.0, y_takeoff = 0.0, v_takeoff = 0.0;  ///< s, cm, cm/s
   double t_apex = 0.0, y_apex = 0.0;                         ///< s, cm
@@ -132,7 +134,8 @@ struct TapEvents {
 struct RunOptions {
   double duration = 0.5;          ///< s
   double output_interval = 5e-4;  ///< s; steps are equal inside an interval and land on it
-  double courant = 0.5;           ///< of time_step, in (0, 1]
+  double courant = 0.25;          ///< of time_step, in (0, 1] (0.5 gained energy on a bouncing contact, docs/bsr.md)
+  double min_flight = 5e-4;       ///< s: a separation from the floor shorter than this is chatter, not a flight (as the DEM's)
   long long max_steps = 200000000;
 };
 void validate(const RunOptions& o);

@@ -43,6 +43,7 @@ void visit_fields(CaseOptions& o, V&& v) {
 
 struct CaseSetup {
   Scheme scheme = Scheme::eulerian;
+  bool m0_given = false;           ///< m0 from the options (or a fit), not derived
   lagrangian::Params lparams;      ///< Lagrangian scheme
   lagrangian::State linitial;
   lagrangian::RelaxResult lrelax;  ///< kernel closure: the relaxed start (status not_run otherwise)
@@ -63,7 +64,8 @@ RunResult run_case(const CaseSetup& s, std::vector<lagrangian::TapEvents>* event
 /// Adds the case, the solver settings and the references to a provenance block.
 void describe(const dem::DemCase& c, const CaseSetup& s, const RunResult& r, Provenance& p);
 /// Writes markers.dat (t, y0, y_1..y_N lab), energy.dat (t, KE, mass), fields.dat (t, y, rho, u; lab y,
-/// blocks per output time) into `dir` (must exist). Returns the paths.
+/// blocks per output time; Eulerian scheme) or events.dat (per-tap events; Lagrangian scheme) into
+/// `dir` (must exist). Returns the paths.
 std::vector<std::string> write_outputs(const CaseSetup& s, const RunResult& r, const Provenance& base,
                                        const std::string& dir);
 /// One-paragraph summary for stdout.
