@@ -30,6 +30,20 @@ TEST_CASE("tapdyn compare and tapdyn bsr run a tiny case and write their files",
   INFO(b.err);
   CHECK(b.status == 0);
   for (const char* f : {"markers.dat", "energy.dat", "fields.dat"}) CHECK(fs::exists(d.path / "bsr" / f));
+  // The mass-coordinate scheme (both closures): markers, energy and the per-tap events.
+  for (const char* closure : {"contact", "kernel"}) {
+    const std::string dir = d.file(std::string("lag_") + closure);
+    const auto l = run_tapdyn("bsr" + small + " --scheme lagrangian --cells-per-sphere 2 --closure " + closure + " -o '" +
+                              dir + "'");
+    INFO(l.err);
+    CHECK(l.status == 0);
+    CHECK(l.out.find(std::string(closure) + " closure") != std::string::npos);
+    for (const char* f : {"markers.dat", "energy.dat", "events.dat"}) CHECK(fs::exists(fs::path(dir) / f));
+  }
+  const auto lc = run_tapdyn("compare" + small + " --scheme lagrangian --cells-per-sphere 2 -o '" + d.file("lcmp") + "'");
+  INFO(lc.err);
+  CHECK(lc.status == 0);
+  CHECK(lc.out.find("m0 derived (no fit)") != std::string::npos);
 }
 
 TEST_CASE("tapdyn compare and tapdyn bsr: bad input is one line, exit 2, nothing written", "[unit]") {
@@ -47,6 +61,9 @@ TEST_CASE("tapdyn compare and tapdyn bsr: bad input is one line, exit 2, nothing
       {" --m0 -1", "m0 = -1"},
       {" --height nan", "height = nan"},  // was silently replaced by the default
       {" --height -1", "height = -1"},
+      {" --scheme upwind", "--scheme = 'upwind'"},
+      {" --scheme lagrangian --closure soft", "--closure = 'soft'"},
+      {" --scheme lagrangian --cells-per-sphere 0", "cells_per_sphere = 0"},
   };
   for (const char* sub : {"compare", "bsr"}) {
     for (const auto& c : cases) {
