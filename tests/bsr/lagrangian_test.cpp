@@ -233,7 +233,7 @@ TEST_CASE("lagrangian: per-tap events of a column thrown by a half-sine tap", "[
   // impact on the stiff column, which rebounds at once (as the DEM's does) with about (1 + e) V:
   // take-off within a few sound crossings (2 cm / 1.95e4 cm/s = 1e-4 s), then a ballistic flight.
   lg::Params p = fig4(lg::Closure::contact, 2);
-  p.floor_motion.motion = tapdyn::dem::FloorMotion::single_tap;
+  p.floor_motion.motion = tapdyn::FloorMotion::single_tap;
   p.floor_motion.amplitude = 0.5;
   p.floor_motion.duration = 0.05;
   lg::RunOptions o;

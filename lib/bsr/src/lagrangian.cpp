@@ -17,8 +17,8 @@ namespace {
   throw InvalidArgument(field + " = " + format_double(value) + "; " + rule);
 }
 
-double floor_y(const Params& p, double t) { return p.floor ? dem::floor_position(p.floor_motion, t) : 0.0; }
-double floor_v(const Params& p, double t) { return p.floor ? dem::floor_velocity(p.floor_motion, t) : 0.0; }
+double floor_y(const Params& p, double t) { return p.floor ? floor_position(p.floor_motion, t) : 0.0; }
+double floor_v(const Params& p, double t) { return p.floor ? floor_velocity(p.floor_motion, t) : 0.0; }
 
 /// Conservative force (closure with weight D̄, gravity) at (x, t); returns the potential with gravity.
 double forces(const Params& p, const std::vector<double>& x, double t, std::vector<double>& f, double& floor_force,
@@ -107,7 +107,7 @@ void validate(const Params& p) {
     bad("cells_per_sphere", static_cast<double>(p.cells_per_sphere), "must be an integer in [1, 1000]");
   if (!(p.top_wall >= 0.0 && std::isfinite(p.top_wall))) bad("top_wall", p.top_wall, "must be >= 0 (cm; 0: none)");
   if (!(p.drag >= 0.0 && std::isfinite(p.drag))) bad("drag", p.drag, "must be >= 0 (1/s)");
-  dem::validate(p.floor_motion);
+  tapdyn::validate(p.floor_motion);
 }
 
 void validate(const RunOptions& o) {
@@ -252,8 +252,8 @@ RunResult run(const Params& p, const State& s0, const RunOptions& o) {
   // the floor is a flight only if the floor force stays 0 for min_flight (shorter ones are chatter);
   // the apex is the highest centre of mass of the flight; the impact the first floor contact after
   // it, which may come after the next tap's start (the flight stays with the tap it started in).
-  const bool taps = p.floor && (p.floor_motion.motion == dem::FloorMotion::single_tap ||
-                                p.floor_motion.motion == dem::FloorMotion::periodic);
+  const bool taps = p.floor && (p.floor_motion.motion == FloorMotion::single_tap ||
+                                p.floor_motion.motion == FloorMotion::periodic);
   long long next_tap = 0;
   bool contact = true, candidate = false, flight = false;
   std::size_t owner = 0;
@@ -261,7 +261,7 @@ RunResult run(const Params& p, const State& s0, const RunOptions& o) {
   double prev_t = s.t;
   auto events = [&]() {
     if (!taps) return;
-    const double ts = dem::tap_start(p.floor_motion, next_tap);
+    const double ts = tap_start(p.floor_motion, next_tap);
     if (ts >= 0.0 && ts <= s.t && ts > prev_t - 1e-15) {
       TapEvents e;
       e.tap = next_tap++;
@@ -359,7 +359,7 @@ std::vector<TapEvents> tap_events(const Params& p, const State& s0, const RunOpt
 
 RelaxResult relax(const Params& p0, const State& s0, double duration, double drag, double tolerance) {
   Params p = p0;
-  p.floor_motion = dem::Floor{};
+  p.floor_motion = Floor{};
   validate(p);
   if (!(duration > 0.0 && std::isfinite(duration))) bad("relax: duration", duration, "must be > 0 (s)");
   if (!(drag >= 0.0 && std::isfinite(drag))) bad("relax: drag", drag, "must be >= 0 (1/s)");

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// The two closures of the mass-coordinate BSR column (internal to lib/bsr; docs/bsr.md,
+/// The two closures of the mass-coordinate BSR column (internal to lib/bsr; docs/methods/bsr.md,
 /// "Mass coordinates"): conservative forces and potential with a weight W, the Gershgorin bound of
 /// the loading stiffness, and the dissipative impulses of the Walton–Braun weights.
 #include <cstddef>

@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// The BSR column in mass (Lagrangian) coordinates (issue 15; docs/bsr.md, "Mass coordinates").
+/// The BSR column in mass (Lagrangian) coordinates (issue 15; docs/methods/bsr.md, "Mass coordinates").
 ///
 /// The column of N spheres (mass m each) is cut into N q cells of equal mass m/q in the mass variable
 /// M ∈ [0, N] (spheres). Cell i carries the position x_i (lab, cm) of its centre, M_i = (i + ½)/q, and
 /// the momentum p_i (g cm/s). The density between two neighbours is exactly ρ = (1/q)/(x_{i+1} − x_i)
 /// (spheres/cm) and the free top is the face above the last cell (no force acts through it). Two
-/// closures (closures.hpp): the paper's kernel of eq. (8) with the corrections of docs/bsr.md, as a
+/// closures (closures.hpp): the paper's kernel of eq. (8) with the corrections of docs/methods/bsr.md, as a
 /// pair force between cells, and the chain's contact law P = K1 (d − 1/ρ)₊ between neighbours. The
 /// floor is a mirror (each cell meets the images of the cells, as in the Eulerian solver); the floor
 /// moves by dem::floor_position. Time stepping: velocity Verlet (symplectic) for the conservative
@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "tapdyn/core/status.hpp"
-#include "tapdyn/dem/floor.hpp"
+#include "tapdyn/core/floor.hpp"
 
 namespace tapdyn::bsr::lagrangian {
 
@@ -38,14 +38,14 @@ struct Params {
   double diameter = 0.2;       ///< d (cm)
   double density = 2.5;        ///< material density (g/cm³); sphere mass m = density·πd³/6
   double k1 = 1e8;             ///< Walton–Braun loading stiffness K1 (dyn/cm)
-  double restitution = 0.9;    ///< e in (0, 1]: weight 1 approaching, e² separating (docs/bsr.md)
+  double restitution = 0.9;    ///< e in (0, 1]: weight 1 approaching, e² separating (docs/methods/bsr.md)
   double gravity = 981.0;      ///< g (cm/s²)
   double m0 = 1.0;             ///< stiffness divisor: K1/m0 (kernel: hydrostatic_m0 makes the column N d tall)
   double dissipation_velocity = 0.1;  ///< v_D (cm/s): σ(w) smoothed to tanh(w/v_D); 0: sign function
   Closure closure = Closure::contact;
   long long cells_per_sphere = 8;  ///< q: cells per sphere (q = 1 with the contact closure is the DEM chain)
   bool floor = true;           ///< false: no floor (a free column; momentum is conserved)
-  dem::Floor floor_motion;     ///< y0(t) of the floor
+  Floor floor_motion;     ///< y0(t) of the floor
   double top_wall = 0.0;       ///< > 0: a fixed mirror wall at this lab height (cm), for tests; 0: free top
   double drag = 0.0;           ///< γ (1/s) of a drag −γ p (relaxation only)
 
@@ -61,7 +61,7 @@ struct Params {
 /// Throws InvalidArgument naming the field.
 void validate(const Params& p);
 
-/// m0 of the kernel closure for which the hydrostatic column is N d tall (docs/bsr.md, eq. H):
+/// m0 of the kernel closure for which the hydrostatic column is N d tall (docs/methods/bsr.md, eq. H):
 /// 2 K1 D̄ d / (3 m g N). The contact closure needs no such factor (m0 = 1).
 double hydrostatic_m0(const Params& p);
 
@@ -71,11 +71,11 @@ struct State {
   std::vector<double> x, p;
 };
 
-// ---- The elastic Hamiltonian (public API; docs/bsr.md "The elastic Hamiltonian") -----------------
+// ---- The elastic Hamiltonian (public API; docs/methods/bsr.md "The elastic Hamiltonian") -----------------
 /// H(x, p; t) = Σ p_i²/(2 m/q) + V_closure(x) + V_floor(x, y0(t)) + V_top(x) + Σ (m/q) g x_i (erg),
 /// with the conservative weight D̄ (= 1 for e = 1). With e = 1, no drag and a fixed floor (or none)
 /// this is the conserved energy of the lattice; velocity Verlet conserves it to O((ω Δt)²),
-/// bounded, and `shadow_energy` to round-off while the forces are linear in x (docs/bsr.md).
+/// bounded, and `shadow_energy` to round-off while the forces are linear in x (docs/methods/bsr.md).
 /// Potentials: contact V = Σ_i (1/q) ½ (K1/m0) D̄ (d − q s_i)₊², s_i = x_{i+1} − x_i; floor mirror
 /// half-bond ½ (1/q) ½ (K1/m0) D̄ (d − 2q (x_0 − y0))₊². Kernel V = Σ_{i<j} φ(x_j − x_i) + ½ Σ_{i,j}
 /// φ(x_i + x_j − 2 y0), φ(z) = ½ (K1/m0) D̄ q⁻² (d − |z|)₊².
@@ -97,7 +97,7 @@ double com_height(const State& s);
 double com_velocity(const Params& p, const State& s);
 
 /// The column packed and at rest on the floor: the contact closure's exact discrete equilibrium
-/// (each bond carries the weight above it; docs/bsr.md), or for the kernel closure the cells at
+/// (each bond carries the weight above it; docs/methods/bsr.md), or for the kernel closure the cells at
 /// their mass coordinate of the hydrostatic profile ρ0 = (2/d)(1 − ξ/(N d)) (relax it with
 /// `relax`). Without a floor or gravity: cells evenly spaced at d/q from the floor position.
 State initial_state(const Params& p);
@@ -116,7 +116,7 @@ double time_step(const Params& p, const State& s, double courant);
 void step(const Params& p, State& s, double dt);
 
 /// Per-tap events of the centre of mass, with the DEM's definitions (dem::SectionTracker, docs/dem.md
-/// "Section events"; docs/bsr.md section 6): take-off, the first step with zero floor force that
+/// "Section events"; docs/methods/bsr.md section 6): take-off, the first step with zero floor force that
 /// starts a flight (the force stays 0 for RunOptions::min_flight; shorter separations are counted as
 /// chatter); apex, the highest centre of mass of that flight; impact, the first step with a positive
 /// floor force after it (possibly after the next tap's start). Times to the step (Δt ≲ 1e-6 s).
@@ -134,7 +134,7 @@ struct TapEvents {
 struct RunOptions {
   double duration = 0.5;          ///< s
   double output_interval = 5e-4;  ///< s; steps are equal inside an interval and land on it
-  double courant = 0.25;          ///< of time_step, in (0, 1] (0.5 gained energy on a bouncing contact, docs/bsr.md)
+  double courant = 0.25;          ///< of time_step, in (0, 1] (0.5 gained energy on a bouncing contact, docs/methods/bsr.md)
   double min_flight = 5e-4;       ///< s: a separation from the floor shorter than this is chatter, not a flight (as the DEM's)
   long long max_steps = 200000000;
 };
