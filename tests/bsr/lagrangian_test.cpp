@@ -153,7 +153,7 @@ TEST_CASE("lagrangian: the static column on a fixed floor stays put (contact clo
   CHECK(drift <= 1e-9 * p.diameter);  // round-off of forces ~1e2 dyn on 2.6e-3 g over 1e5 steps; measured 0
 }
 
-TEST_CASE("lagrangian: static column over 1 s (target <= 0.01 d)", "[.slow][physics]") {
+TEST_CASE("lagrangian: static column over 1 s (target <= 0.01 d)", "[.slow]") {
   lg::Params p = fig4(lg::Closure::contact, 4);
   lg::State s = lg::initial_state(p);
   const auto c0 = lg::sphere_centres(p, s);
