@@ -14,6 +14,8 @@ CaseSetup build(const dem::DemCase& c, const CaseOptions& o) {
     throw InvalidArgument("initial_gap = " + format_double(c.initial_gap) +
                           "; the BSR model starts from a packed column at rest: must be 0");
   CaseSetup s;
+  s.scheme = o.scheme;
+  s.m0_given = o.m0 > 0.0;
   s.n_spheres = c.n_spheres;
   BsrParams& p = s.params;
   p.diameter = c.diameter;
@@ -31,8 +33,35 @@ CaseSetup build(const dem::DemCase& c, const CaseOptions& o) {
   if (o.m0 < 0.0) throw InvalidArgument("m0 = " + format_double(o.m0) + "; must be >= 0 (0: hydrostatic)");
   s.options.duration = c.duration;
   s.options.output_interval = c.output_interval;
-  s.options.courant = o.courant;
+  // Courant 0: the scheme's default (Eulerian 0.5; Lagrangian 0.25, docs/bsr.md: at 0.5 a column
+  // bouncing on a stiff wall gained energy through the contact switching).
+  s.options.courant = o.courant > 0.0 ? o.courant : (o.scheme == Scheme::lagrangian ? 0.25 : 0.5);
+  if (o.courant < 0.0) throw InvalidArgument("courant = " + format_double(o.courant) + "; must be in (0, 1] (0: the scheme's default)");
   validate(s.options);
+  if (o.scheme == Scheme::lagrangian) {
+    lagrangian::Params& l = s.lparams;
+    l.n_spheres = c.n_spheres;
+    l.diameter = c.diameter;
+    l.density = c.density;
+    l.k1 = c.k1;
+    l.restitution = c.restitution;
+    l.gravity = c.gravity;
+    l.closure = o.closure;
+    l.cells_per_sphere = o.cells_per_sphere;
+    l.dissipation_velocity = o.dissipation_velocity;
+    l.floor_motion = d.params.floor;
+    l.m0 = o.m0 > 0.0 ? o.m0 : (o.closure == lagrangian::Closure::kernel ? lagrangian::hydrostatic_m0(l) : 1.0);
+    lagrangian::validate(l);
+    p.m0 = l.m0;
+    s.linitial = lagrangian::initial_state(l);
+    if (o.closure == lagrangian::Closure::kernel && o.relax) {
+      s.lrelax = lagrangian::relax(l, s.linitial);
+      if (s.lrelax.status == Status::non_finite)
+        throw InvalidArgument("m0 = " + format_double(l.m0) + ": the static column does not relax; choose another m0");
+      s.linitial = s.lrelax.state;
+    }
+    return s;
+  }
   s.initial = initial_state(p, c.n_spheres);
   if (o.relax) {
     s.relaxation = relax_column(p, s.initial, RelaxOptions{});
@@ -44,6 +73,36 @@ CaseSetup build(const dem::DemCase& c, const CaseOptions& o) {
   return s;
 }
 
+std::string to_string(Scheme s) { return s == Scheme::lagrangian ? "lagrangian" : "eulerian"; }
+Scheme parse_scheme(const std::string& text, const std::string& what) {
+  if (text == "lagrangian") return Scheme::lagrangian;
+  if (text == "eulerian") return Scheme::eulerian;
+  throw InvalidArgument(what + " = '" + text + "'; must be lagrangian or eulerian");
+}
+
+RunResult run_case(const CaseSetup& s, std::vector<lagrangian::TapEvents>* events) {
+  if (s.scheme == Scheme::eulerian) return run(s.params, s.initial, s.options);
+  lagrangian::RunOptions o;
+  o.duration = s.options.duration;
+  o.output_interval = s.options.output_interval;
+  o.courant = s.options.courant;
+  const lagrangian::RunResult l = lagrangian::run(s.lparams, s.linitial, o);
+  RunResult r;
+  r.status = l.status;
+  r.message = l.message;
+  r.steps = l.steps;
+  r.cells = l.cells;
+  r.wall_seconds = l.wall_seconds;
+  r.times = l.times;
+  r.floor_y = l.floor_y;
+  r.markers = l.centres;
+  r.ke = l.ke;
+  r.mass.assign(l.times.size(), static_cast<double>(s.lparams.n_spheres));
+  r.events = l.events;
+  if (events) *events = l.events;
+  return r;
+}
+
 void describe(const dem::DemCase& c, const CaseSetup& s, const RunResult& r, Provenance& p) {
   dem::DemCase copy = c;
   dem::visit_fields(copy, [&p](std::string_view name, auto& ref, const char*) {
@@ -52,6 +111,24 @@ void describe(const dem::DemCase& c, const CaseSetup& s, const RunResult& r, Pro
     else if constexpr (std::is_same_v<T, bool>) p.add(std::string(name), std::string(ref ? "true" : "false"));
     else p.add(std::string(name), ref);
   });
+  p.add("bsr.scheme", to_string(s.scheme));
+  if (s.scheme == Scheme::lagrangian) {
+    p.add("bsr.closure", lagrangian::to_string(s.lparams.closure));
+    p.add("bsr.cells_per_sphere", s.lparams.cells_per_sphere);
+    p.add("bsr.m0", s.lparams.m0);
+    p.add("bsr.courant", s.options.courant);
+    p.add("bsr.dissipation_velocity", s.lparams.dissipation_velocity);
+    p.add("bsr.sound_speed", s.lparams.sound_speed());
+    if (s.lrelax.status != Status::not_run) {
+      p.add("bsr.relax_status", std::string(to_string(s.lrelax.status)));
+      p.add("bsr.relax_change_over_d", s.lrelax.change);
+    }
+    p.add("status", std::string(to_string(r.status)));
+    p.add("message", r.message);
+    p.add("steps", r.steps);
+    p.note("BSR model in mass coordinates (velocity Verlet + split Walton-Braun impulses); docs/bsr.md");
+    return;
+  }
   p.add("bsr.m0", s.params.m0);
   p.add("bsr.cells_per_radius", s.params.cells_per_radius);
   p.add("bsr.cell", s.params.cell());
@@ -114,6 +191,28 @@ std::vector<std::string> write_outputs(const CaseSetup& s, const RunResult& r, c
     write_table(dir + "/energy.dat", p, {"t", "ke", "mass"}, body);
     out.push_back(dir + "/energy.dat");
   }
+  if (s.scheme == Scheme::lagrangian) {
+    std::string body;
+    for (const auto& e : r.events) {
+      for (double v : {static_cast<double>(e.tap), e.t_start, static_cast<double>(e.chatters), e.took_off ? 1.0 : 0.0, e.t_takeoff, e.y_takeoff, e.v_takeoff,
+                       e.reached_apex ? 1.0 : 0.0, e.t_apex, e.y_apex, e.landed ? 1.0 : 0.0, e.t_impact, e.y_impact,
+                       e.v_impact}) {
+        append_double(body, v);
+        body += ' ';
+      }
+      body.back() = '\n';
+    }
+    Provenance p = base;
+    p.note("events.dat: per tap, centre of mass at take-off (first zero floor force that lasts >= 5e-4 s, shorter "
+           "separations are chatters), apex (highest point of that flight) and impact (first floor contact after "
+           "it), the DEM's definitions; flags 1/0 say "
+           "whether the event happened; t (s), y (cm, lab), v (cm/s); docs/bsr.md section 6");
+    write_table(dir + "/events.dat", p,
+                {"tap", "t_start", "chatters", "took_off", "t_takeoff", "y_takeoff", "v_takeoff", "reached_apex", "t_apex", "y_apex",
+                 "landed", "t_impact", "y_impact", "v_impact"},
+                body);
+    out.push_back(dir + "/events.dat");
+  }
   if (!r.rho.empty()) {
     const auto nc = static_cast<std::size_t>(r.cells);
     std::string body;
@@ -140,6 +239,17 @@ std::vector<std::string> write_outputs(const CaseSetup& s, const RunResult& r, c
 
 std::string summary(const CaseSetup& s, const RunResult& r) {
   std::string t = "bsr: " + std::string(to_string(r.status)) + ": " + r.message + "\n";
+  if (s.scheme == Scheme::lagrangian) {
+    const auto& l = s.lparams;
+    t += "  lagrangian scheme, " + lagrangian::to_string(l.closure) + " closure, " + std::to_string(r.cells) + " cells (" +
+         std::to_string(l.cells_per_sphere) + " per sphere), m0 = " + format_double(l.m0) + " (" +
+         (s.m0_given ? "given" : "derived") + "), c = " + format_double(l.sound_speed()) + " cm/s, steps " +
+         std::to_string(r.steps) + ", wall " + format_double(r.wall_seconds) + " s\n";
+    if (s.lrelax.status != Status::not_run)
+      t += "  relaxed start: " + std::string(to_string(s.lrelax.status)) + " (centres moved " + format_double(s.lrelax.change) +
+           " d over the last 0.05 s)\n";
+    return t;
+  }
   t += "  cells " + std::to_string(r.cells) + ", h = " + format_double(s.params.cell()) + " cm, m0 = " +
        format_double(s.params.m0) + ", steps " + std::to_string(r.steps) + "\n";
   t += "  wall " + format_double(r.wall_seconds) + " s, cell-steps/s " + format_double(r.cell_steps_per_second()) +
