@@ -38,11 +38,11 @@ tapdyn_add_tests(core
   LIBS tapdyn::core)
 tapdyn_add_tests(maps
   SOURCES maps/conformance_test.cpp maps/catalogue_test.cpp maps/com_map_test.cpp
-          maps/bouncing_ball_test.cpp maps/maps_test.cpp
+          maps/bouncing_ball_test.cpp maps/maps_test.cpp maps/tapped_ball_test.cpp
   LIBS tapdyn::maps GSL::gsl)
 tapdyn_add_tests(analysis
   SOURCES analysis/lyapunov_test.cpp analysis/orbit_test.cpp analysis/continuation_test.cpp
-          analysis/periodic_test.cpp
+          analysis/periodic_test.cpp analysis/sequence_period_test.cpp
   LIBS tapdyn::analysis tapdyn::maps GSL::gsl)
 # Peer comparisons run external codes; a missing peer makes the test print "SKIPPED:".
 add_executable(tapdyn_peer_tests analysis/auto_peer_test.cpp)
@@ -57,7 +57,7 @@ target_compile_definitions(tapdyn_flows_peer_tests PRIVATE TAPDYN_SOURCE_DIR="${
 catch_discover_tests(tapdyn_flows_peer_tests TEST_SPEC "[peer]" TEST_PREFIX "flows.peer."
   PROPERTIES LABELS peer SKIP_REGULAR_EXPRESSION "SKIPPED:")
 tapdyn_add_tests(pipeline
-  SOURCES pipeline/sweep_test.cpp pipeline/scan2d_test.cpp pipeline/merge_test.cpp
+  SOURCES pipeline/sweep_test.cpp pipeline/scan2d_test.cpp pipeline/merge_test.cpp pipeline/column_map_test.cpp
   LIBS tapdyn::pipeline)
 tapdyn_add_tests(tools
   SOURCES tools/cli_test.cpp tools/golden_test.cpp tools/hamiltonian_cli_test.cpp tools/bsr_cli_test.cpp
@@ -69,6 +69,7 @@ target_compile_definitions(tapdyn_tools_tests PRIVATE
 add_dependencies(tapdyn_tools_tests tapdyn)
 tapdyn_add_tests(dem
   SOURCES dem/floor_test.cpp dem/contact_test.cpp dem/column_test.cpp dem/case_test.cpp dem/cli_test.cpp
+          dem/sections_test.cpp
   LIBS tapdyn::dem tapdyn::core)
 target_compile_definitions(tapdyn_dem_tests PRIVATE
   TAPDYN_EXE="$<TARGET_FILE:tapdyn>"

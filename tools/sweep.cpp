@@ -6,6 +6,8 @@
 #include "subcommands.hpp"
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/maps/catalogue.hpp"
+#include "tapdyn/dem/case.hpp"
+#include "tapdyn/pipeline/dem_sweep.hpp"
 #include "tapdyn/pipeline/flow_sweep.hpp"
 #include "tapdyn/pipeline/plots.hpp"
 #include "tapdyn/pipeline/sweep.hpp"
@@ -20,7 +22,45 @@ struct SweepFlags {
   long long seed = 1;
   IntegratorFlags integ;
   SectionFlags section;
+  std::string case_file;
+  pipeline::DemSweepConfig dem;
 };
+
+/// `tapdyn sweep --system dem-column`: the DEM column tap to tap over a case key (lib/pipeline dem_sweep).
+int run_dem(SweepFlags& f, CLI::App& sub) {
+  for (const char* flag : {"--ic", "--random-ics", "--seed", "--lyapunov", "--lyapunov-iterations", "--lyapunov-transient",
+                           "--exponents", "--warm-start", "--descending", "--orbits", "--record", "--escape-radius",
+                           "--plane", "--strobe", "--crossings", "--henon", "--plot-var"})
+    if (sub.get_option(flag)->count() > 0)
+      throw InvalidArgument(std::string(flag) + " does not apply to --system dem-column (use --case, --set KEY=VALUE, "
+                            "--taps, --transient, --max-period, --period-tolerance)");
+  if (f.case_file.empty()) throw InvalidArgument("--system dem-column needs --case FILE (a DEM case, units cm, g, s)");
+  pipeline::DemSweepConfig& c = f.dem;
+  c.base = dem::load_case(f.case_file);
+  for (const auto& s : f.sys.sets) dem::apply_setting(c.base, s);
+  c.param = parse_param_range(f.param, "--param");
+  c.shard = parse_shard(f.shard, "--shard");
+  c.threads = f.sys.threads;
+  if (sub.get_option("--max-period")->count() > 0) c.period.max_period = f.config.orbit.max_period;
+  if (sub.get_option("--period-tolerance")->count() > 0) c.period.tolerance = f.config.orbit.period_tolerance;
+  pipeline::validate(c);
+  cli::check_outputs(f.sys);
+  AtomicFile out(f.sys.output);
+  const auto summary = pipeline::run_dem_sweep(c, Provenance{"sweep", cli::command_line(), {}, {}}, out);
+  out.commit();
+  std::string msg = std::to_string(summary.values) + " values: " + std::to_string(summary.ok) + " ok, " +
+                    std::to_string(summary.failed) + " failed; " + std::to_string(summary.particle_steps) +
+                    " particle-steps";
+  if (!summary.first_failure.empty()) msg += " (first: " + summary.first_failure + ")";
+  cli::inform("sweep", msg);
+  if (f.sys.output != "-") cli::inform("sweep", "wrote " + f.sys.output);
+  if (!f.sys.plot.empty()) {
+    pipeline::plot_dem_sweep(f.sys.output, f.sys.plot, "DEM column (" + c.base.title + "): rise per tap",
+                             c.param.name, c.transient);
+    cli::inform("sweep", "wrote " + f.sys.plot);
+  }
+  return cli::exit_ok;
+}
 
 /// `tapdyn sweep` on a flow: section points versus the parameter (lib/pipeline flow_sweep).
 int run_flow(SweepFlags& f, CLI::App& sub) {
@@ -87,7 +127,9 @@ cli::Subcommand add_sweep(CLI::App& app) {
       "Rows: one per recorded point of each orbit whose status is ok; --orbits lists every orbit's status.\n"
       "Flows: tapdyn sweep --system rossler --param c=2:6:200 --plane x=0 --direction - --crossings 50 -o r.dat\n"
       "  rows: PARAM ic crossing t direction <variables>, every crossing after --transient (default 100 crossings);\n"
-      "  each orbit starts from its --ic at t = 0; the header counts orbits short of crossings within --time.");
+      "  each orbit starts from its --ic at t = 0; the header counts orbits short of crossings within --time.\n"
+      "DEM column: tapdyn sweep --system dem-column --case data/cases/fig5.toml --param amplitude=0.1:0.6:51 -o d.dat --plot d.png\n"
+      "  rows: PARAM status period, then taps.dat's section columns for every tap; amplitude in cm (case units).");
   cli::add_system_flags(*sub, f->sys);
   sub->add_option("--param", f->param, "swept parameter and grid NAME=FROM:TO:COUNT[:log]")
       ->required()->type_name("NAME=FROM:TO:COUNT");
@@ -106,11 +148,21 @@ cli::Subcommand add_sweep(CLI::App& app) {
   sub->add_option("--orbits", f->orbits, "also write the per-orbit table (status, period, iterations)")
       ->type_name("FILE");
   sub->add_option("--plot-var", f->plot_var, "variable drawn by --plot (default: the system's usual one)");
+  sub->add_option("--case", f->case_file, "--system dem-column: the DEM case file (TOML; units cm, g, s; "
+                  "--set KEY=VALUE overrides its keys, --param sweeps a real-valued key)")->type_name("FILE");
+  sub->add_option("--taps", f->dem.taps, "--system dem-column: taps per value")->default_val(200);
+  sub->add_option("--transient", f->dem.transient, "--system dem-column: taps left out of period detection and --plot")
+      ->default_val(50);
   f->section.add(*sub, 100);
   f->integ.add(*sub);
   cli::add_output_flags(*sub, f->sys, "points file");
   cli::add_thread_flag(*sub, f->sys);
   return {sub, [f, sub]() {
+            if (f->sys.system == "dem-column") return run_dem(*f, *sub);
+            for (const char* flag : {"--case", "--taps", "--transient"})
+              if (sub->get_option(flag)->count() > 0)
+                throw InvalidArgument(std::string(flag) + " applies to --system dem-column; " + f->sys.system +
+                                      " is not the DEM column");
             if (flows::is_flow(f->sys.system)) return run_flow(*f, *sub);
             for (const char* flag : {"--plane", "--strobe", "--direction", "--crossings", "--time", "--interior-samples", "--henon",
                                      "--stepper", "--rtol", "--atol", "--initial-dt", "--max-dt"})

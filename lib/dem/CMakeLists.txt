@@ -3,6 +3,7 @@ add_library(tapdyn_dem
   src/floor.cpp
   src/column.cpp
   src/run.cpp
+  src/sections.cpp
   src/case.cpp
   src/output.cpp)
 add_library(tapdyn::dem ALIAS tapdyn_dem)

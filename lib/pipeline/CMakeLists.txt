@@ -6,9 +6,10 @@ add_library(tapdyn_pipeline
   src/continuation.cpp
   src/flow_sweep.cpp
   src/dimension.cpp
-  src/flow_runs.cpp)
+  src/flow_runs.cpp
+  src/dem_sweep.cpp)
 add_library(tapdyn::pipeline ALIAS tapdyn_pipeline)
 target_include_directories(tapdyn_pipeline PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tapdyn_pipeline
-  PUBLIC tapdyn::analysis tapdyn::maps tapdyn::flows tapdyn::core
+  PUBLIC tapdyn::analysis tapdyn::maps tapdyn::flows tapdyn::dem tapdyn::core
   PRIVATE OpenMP::OpenMP_CXX tapdyn::warnings)

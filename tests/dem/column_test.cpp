@@ -200,23 +200,29 @@ TEST_CASE("initial state validation: overlapping or unordered positions, bad dt"
   CHECK_THROWS_WITH(validate(bad), Contains("densities[0] = 0"));
 }
 
-TEST_CASE("periodic taps: one section record per tap, at its start, with a landing before the next tap",
+TEST_CASE("periodic taps: one section record per tap, at its start, each a flight that lands before the next tap",
           "[physics]") {
   Floor f{FloorMotion::periodic, 0.15, 0.05, 0.05, 10.0, 5};
   const ColumnParams p = column(5, 1e7, 0.9, 981.0, f);
   const std::vector<double> y0 = resting_positions(p);
   RunOptions o;
-  o.duration = 0.56;  // the fifth tap's column lands at ≈ 0.537 s
+  o.duration = 0.56;
   const RunResult r = run(p, y0, std::vector<double>(5, 0.0), o);
   REQUIRE(r.status == Status::ok);
   REQUIRE(r.taps.size() == 5);  // taps at 0.05, 0.15, …, 0.45 s
   for (const auto& t : r.taps) {
-    CAPTURE(t.tap, t.t_start, t.com_y, t.com_y_max, t.delay, t.phase, t.v_land);
+    CAPTURE(t.tap, t.t_start, t.com_y_start, t.com_y_apex, t.t_takeoff, t.t_impact, t.phase_impact, t.v_impact);
     CHECK_THAT(t.t_start, WithinAbs(0.05 + 0.1 * static_cast<double>(t.tap), r.time_step.dt));
-    CHECK(t.landed);
-    CHECK(t.phase > 0.0);
-    CHECK(t.phase < 1.0);
-    CHECK(t.v_land < 0.0);
-    CHECK(t.com_y_max > t.com_y + 0.05);
+    CHECK(t.outcome == TapOutcome::flew);
+    CHECK(t.took_off);
+    CHECK(t.impacted);
+    CHECK(t.t_takeoff >= t.t_start);
+    CHECK(t.t_apex > t.t_takeoff);
+    CHECK(t.t_impact > t.t_apex);
+    CHECK(t.phase_impact > 0.0);
+    CHECK(t.phase_impact < 1.0);
+    CHECK(t.v_impact < 0.0);
+    CHECK(t.v_takeoff > 0.0);
+    CHECK(t.com_y_apex > t.com_y_start + 0.05);
   }
 }

@@ -146,6 +146,8 @@ DemSetup build(const DemCase& c) {
   o.record_samples = c.write_com || c.write_energy;
   o.record_trajectories = c.write_trajectories;
   o.record_taps = c.write_taps;
+  o.sections.min_flight = c.min_flight;
+  require(std::isfinite(c.min_flight) && c.min_flight >= 0.0, "min_flight", c.min_flight, "must be >= 0 (s)");
   require(c.duration > 0.0, "duration", c.duration, "must be > 0");
   require(c.dt >= 0.0, "dt", c.dt, "must be >= 0 (0: automatic)");
   require(c.output_interval > 0.0, "output_interval", c.output_interval, "must be > 0");

@@ -25,6 +25,37 @@ void row(std::string& out, std::initializer_list<double> values) {
 
 }  // namespace
 
+std::vector<std::string> section_columns() {
+  return {"tap",           "t_start[s]",        "com_y_start[cm]", "com_v_start[cm/s]", "outcome",
+          "chatters",      "t_takeoff[s]",      "com_y_takeoff[cm]", "v_takeoff[cm/s]", "floor_v_takeoff[cm/s]",
+          "t_apex[s]",     "com_y_apex[cm]",    "impacted",        "t_impact[s]",       "phase_impact[1]",
+          "v_impact[cm/s]", "floor_y_impact[cm]", "floor_v_impact[cm/s]"};
+}
+
+std::string section_rows(const std::vector<TapSection>& taps) {
+  std::string body;
+  for (const auto& t : taps)
+    row(body, {static_cast<double>(t.tap), t.t_start, t.com_y_start, t.com_v_start,
+               static_cast<double>(code(t.outcome)), static_cast<double>(t.chatters), t.t_takeoff,
+               t.com_y_takeoff, t.v_takeoff, t.floor_v_takeoff, t.t_apex, t.com_y_apex, t.impacted ? 1.0 : 0.0,
+               t.t_impact, t.phase_impact, t.v_impact, t.floor_y_impact, t.floor_v_impact});
+  return body;
+}
+
+void section_notes(Provenance& p) {
+  p.note("taps: Poincare-section events of the column per tap (docs/dem.md, 'Section events'); com = centre of mass");
+  p.note("outcome: 0 flew (took off and landed before the next tap), 1 stayed (no take-off), 2 in_flight "
+         "(still in flight at the next tap's start or the run's end)");
+  p.note("take-off: first step of a floor-force-free interval lasting >= min_flight; impact: first floor contact "
+         "after it; phase_impact = (t_impact - t_start)/T (T = 1/frequency; tau for a single tap)");
+  p.note("event columns are 0 when took off/impacted did not happen (took off iff outcome != 1)");
+}
+
+void write_sections(const std::string& path, const std::vector<TapSection>& taps, Provenance p) {
+  section_notes(p);
+  write_table(path, p, section_columns(), section_rows(taps));
+}
+
 void describe(const DemCase& c, const RunResult& r, Provenance& p) {
   DemCase copy = c;
   visit_fields(copy, [&p](std::string_view name, auto& ref, const char*) {
@@ -96,18 +127,8 @@ std::vector<std::string> write_outputs(const DemCase& c, const RunResult& r, con
                 body);
   }
   if (c.write_taps) {
-    std::string body;
-    for (const auto& t : r.taps)
-      row(body, {static_cast<double>(t.tap), t.t_start, t.com_y, t.com_v, t.com_y_max, t.landed ? 1.0 : 0.0,
-                 t.t_land, t.delay, t.phase, t.v_land});
-    Provenance p = base;
-    p.note("taps: centre of mass at each tap start; landing = first downward crossing of that height after rising");
-    p.note("phase = delay * frequency (periodic taps, vibration) or delay / tap_duration (single tap); "
-           "landing columns are 0 when landed = 0");
     written.push_back(join(dir, "taps.dat"));
-    write_table(written.back(), p,
-                {"tap", "t_start", "com_y", "com_v", "com_y_max", "landed", "t_land", "delay", "phase", "v_land"},
-                body);
+    write_sections(written.back(), r.taps, base);
   }
   return written;
 }
@@ -139,7 +160,12 @@ std::string summary(const DemCase& c, const RunResult& r) {
     line("centre of mass", "start " + format_double(r.samples.front().com_y) + " cm, max " + format_double(rise) +
                                " cm");
   }
-  line("taps recorded", std::to_string(r.taps.size()));
+  {
+    long long counts[3] = {0, 0, 0};
+    for (const auto& t : r.taps) ++counts[code(t.outcome)];
+    line("taps recorded", std::to_string(r.taps.size()) + " (flew " + std::to_string(counts[0]) + ", stayed " +
+                              std::to_string(counts[1]) + ", in flight at the next tap " + std::to_string(counts[2]) + ")");
+  }
   line("status", std::string(to_string(r.status)) + (r.status == Status::ok ? "" : ": " + r.message));
   return s;
 }

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/number.hpp"
@@ -47,6 +48,7 @@ void validate(const RunOptions& o) {
   require(o.max_refinements >= 0, "max_refinements", o.max_refinements, "must be >= 0");
   require(std::isfinite(o.output_interval) && o.output_interval > 0.0, "output_interval", o.output_interval,
           "must be > 0");
+  validate(o.sections);
 }
 
 double RunResult::particle_steps_per_second() const {
@@ -136,7 +138,6 @@ RunResult run(const ColumnParams& p, const std::vector<double>& y0, const std::v
   ColumnState s = initial_state(p, y0, v0, dt, res.overlap_limit);
   res.initial_energy = s.initial_energy;
   const std::size_t n = s.y.size();
-  const double total_mass = cc.total_mass;
   const long long n_steps = step_count(o.duration, dt);
   const long long every = std::max(1LL, std::llround(o.output_interval / dt));
   std::vector<double> v_sync(n);
@@ -153,53 +154,17 @@ RunResult run(const ColumnParams& p, const std::vector<double>& y0, const std::v
     if (observer) observer(s, smp);
   };
 
-  // Per-tap section records.
-  long long next_tap = 0;
-  double t_next = o.record_taps ? tap_start(p.floor, 0) : -1.0;
-  bool active = false, risen = false;
-  TapRecord cur;
-  double prev_com = s.mass_y / total_mass;
-  const double rise_eps = 1e-9 * *std::min_element(p.diameters.begin(), p.diameters.end());
-  const double phase_unit =
-      p.floor.motion == FloorMotion::single_tap ? 1.0 / p.floor.duration : p.floor.frequency;
-  auto track_taps = [&]() {
-    const double t = s.time();
-    const double com = s.mass_y / total_mass;
-    if (t_next >= 0.0 && t >= t_next) {
-      if (active) res.taps.push_back(cur);
-      cur = TapRecord{};
-      cur.tap = next_tap;
-      cur.t_start = t;
-      cur.com_y = com;
-      cur.com_v = s.mass_v / total_mass;
-      cur.com_y_max = com;
-      active = true;
-      risen = false;
-      t_next = tap_start(p.floor, ++next_tap);
-    } else if (active && !cur.landed) {
-      cur.com_y_max = std::max(cur.com_y_max, com);
-      if (com > cur.com_y + rise_eps) risen = true;
-      if (risen && prev_com >= cur.com_y && com < cur.com_y) {
-        const double frac = (prev_com - cur.com_y) / (prev_com - com);  // linear interpolation in the step
-        cur.landed = true;
-        cur.t_land = t - dt + frac * dt;
-        cur.delay = cur.t_land - cur.t_start;
-        cur.phase = cur.delay * phase_unit;
-        cur.v_land = s.mass_v / total_mass;
-      }
-    }
-    prev_com = com;
-  };
-
+  // Per-tap section events, observed at every step (sections.hpp).
+  std::optional<SectionTracker> sections;
+  if (o.record_taps && tap_start(p.floor, 0) >= 0.0) sections.emplace(p, s, o.sections);
   Progress progress = o.progress ? Progress("dem", n_steps) : Progress("dem", n_steps, false);
   const auto start = std::chrono::steady_clock::now();
-  track_taps();
   record();
   long long since_progress = 0;
   while (s.step < n_steps) {
     advance(s, cc);
     if (s.overlap_exceeded) break;
-    if (t_next >= 0.0 || active) track_taps();
+    if (sections) sections->observe(s);
     if (s.step % every == 0 || s.step == n_steps) record();
     if (++since_progress == 65536) {
       progress.advance(since_progress);
@@ -208,7 +173,10 @@ RunResult run(const ColumnParams& p, const std::vector<double>& y0, const std::v
   }
   progress.finish();
   res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (active) res.taps.push_back(cur);
+  if (sections) {
+    sections->finish(s);
+    res.taps = sections->take();
+  }
   res.steps = s.step;
   res.worst_overlap = s.worst_overlap;
   res.worst_contact = contact_name(s.worst_contact);

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <type_traits>
 
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/number.hpp"
@@ -29,6 +30,10 @@ std::vector<double*> fields(HenonMap& m) { return {&m.a, &m.b}; }
 std::vector<double*> fields(LoziMap& m) { return {&m.a, &m.b}; }
 std::vector<double*> fields(IkedaMap& m) { return {&m.u, &m.a, &m.kappa, &m.eta}; }
 std::vector<double*> fields(DelayedLogisticMap& m) { return {&m.r}; }
+std::vector<double*> fields(TappedBallMap& m) { return {&m.a, &m.tau, &m.period, &m.e, &m.g}; }
+std::vector<double*> fields(TappedBallTwoRestitutionMap& m) {
+  return {&m.a, &m.tau, &m.period, &m.e, &m.e_launch, &m.g};
+}
 
 std::vector<MapInfo> build_catalogue() {
   std::vector<MapInfo> c;
@@ -158,6 +163,48 @@ std::vector<MapInfo> build_catalogue() {
       {0.9, 0.9},
       false,
       0});
+  // Tapped balls: physical parameters in the DEM's units (cm, s), the unit in every name, so that a
+  // value meant for the com-map's SI parameters (a in m) cannot pass as one of these silently.
+  auto tap_parameters = [](bool two) {
+    std::vector<ParameterInfo> v{
+        param("a_cm", 0.2, 0, inf, true, false, "cm", "tap amplitude a (half sine a sin(pi s/tau))"),
+        param("tau_s", 0.05, 0, inf, true, false, "s", "tap duration tau"),
+        param("T_s", 0.1, 0, inf, true, false, "s", "tap period T (>= tau_s)"),
+        param("e", two ? 0.1 : 0.9, 0, 1, true, true, "1",
+              two ? "restitution of a flying ball's impacts" : "restitution of every impact (launch too)")};
+    if (two)
+      v.push_back(param("e_launch", 0.9, 0, 1, false, false, "1",
+                        "restitution of the launch of a ball resting on the floor (the tap's velocity jumps)"));
+    v.push_back(param("g_cm_s2", 981.0, 0, inf, true, false, "cm/s^2", "gravitational acceleration"));
+    return v;
+  };
+  c.push_back(MapInfo{
+      "tapped-ball",
+      "exact tap-to-tap map of a ball on a floor tapped by half sines a sin(pi s/tau), 0 <= s < tau, at rest "
+      "until the next tap at T; state at each tap's start: height h (cm) and velocity v (cm/s)",
+      "exact impacts as the bouncing ball; inelastic-ball picture: Mehta & Luck, PRL 65, 393 (1990); "
+      "Douady, Fauve & Laroche, Europhys. Lett. 8, 621 (1989)",
+      {"h", "v"},
+      tap_parameters(false),
+      {},
+      {0.0, 0.0},
+      {0.0, -20.0},
+      {1.0, 20.0},
+      false,
+      0});
+  c.push_back(MapInfo{
+      "tapped-ball-2e",
+      "tapped-ball with two restitutions: e for a flying ball's impacts, e_launch for the launch of a ball "
+      "resting on the floor; state h (cm), v (cm/s) at each tap's start",
+      "as tapped-ball; two restitutions: this toolkit (issue 13), from the DEM column's launch and landing",
+      {"h", "v"},
+      tap_parameters(true),
+      {},
+      {0.0, 0.0},
+      {0.0, -20.0},
+      {1.0, 20.0},
+      false,
+      0});
   return c;
 }
 
@@ -280,6 +327,12 @@ AnyMap make_map(std::string_view name, std::span<const Assignment> sets) {
       const ParameterInfo* p = find_in(entry.parameters, a.name);
       check_value(entry, *p, a.value);
       *f[static_cast<std::size_t>(p - entry.parameters.data())] = a.value;
+    }
+    using M = std::decay_t<decltype(mm)>;
+    if constexpr (std::is_same_v<M, TappedBallMap> || std::is_same_v<M, TappedBallTwoRestitutionMap>) {
+      if (mm.period < mm.tau)
+        throw InvalidArgument(entry.name + " parameter T_s = " + format_double(mm.period) +
+                              " s; must be >= tau_s = " + format_double(mm.tau) + " s (one tap per period)");
     }
   }, m);
   return m;

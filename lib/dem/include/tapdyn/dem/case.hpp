@@ -33,6 +33,7 @@ struct DemCase {
   double max_overlap_fraction = 0.01;   ///< overlap limit / d
   double trial_duration = 0.0;          ///< trial run length (s); 0: the whole run
   double output_interval = 1e-3;        ///< sampling interval of the outputs (s)
+  double min_flight = 5e-4;             ///< section events: shortest floor-free interval that counts as a flight (s)
   bool write_trajectories = true;       ///< trajectories.dat: t, y_k, v_k
   bool write_com = true;                ///< com.dat: centre of mass, KE, KE/KE_max
   bool write_energy = true;             ///< energy.dat: the energy audit
@@ -62,6 +63,7 @@ void visit_fields(DemCase& c, V&& v) {
   v("max_overlap_fraction", c.max_overlap_fraction, "overlap limit as a fraction of d");
   v("trial_duration", c.trial_duration, "time-step rule: trial run length (s); 0: whole run");
   v("output_interval", c.output_interval, "sampling interval of the outputs (s)");
+  v("min_flight", c.min_flight, "section events: shortest floor-free interval counted as a flight (s)");
   v("write_trajectories", c.write_trajectories, "write trajectories.dat");
   v("write_com", c.write_com, "write com.dat");
   v("write_energy", c.write_energy, "write energy.dat");

@@ -17,6 +17,13 @@ void describe(const DemCase& c, const RunResult& r, Provenance& p);
 std::vector<std::string> write_outputs(const DemCase& c, const RunResult& r, const Provenance& base,
                                        const std::string& dir);
 
+/// The per-tap section file (taps.dat): column names with units, rows, the legend notes, and
+/// the whole table written atomically to `path` with provenance `p` (notes added).
+std::vector<std::string> section_columns();
+std::string section_rows(const std::vector<TapSection>& taps);
+void section_notes(Provenance& p);
+void write_sections(const std::string& path, const std::vector<TapSection>& taps, Provenance p);
+
 /// Human-readable summary of a run (stdout of `tapdyn dem`).
 std::string summary(const DemCase& c, const RunResult& r);
 

@@ -7,6 +7,7 @@
 
 #include "tapdyn/core/status.hpp"
 #include "tapdyn/dem/column.hpp"
+#include "tapdyn/dem/sections.hpp"
 
 namespace tapdyn::dem {
 
@@ -21,26 +22,12 @@ struct RunOptions {
   double output_interval = 1e-3;      ///< time between samples (s), rounded to a whole number of steps
   bool record_samples = true;         ///< keep a Sample at each output time
   bool record_trajectories = false;   ///< keep y_k and v_k at each output time (N values each)
-  bool record_taps = true;            ///< keep a TapRecord per tap
+  bool record_taps = true;            ///< keep a TapSection per tap (take-off, apex, impact; sections.hpp)
+  SectionOptions sections;            ///< event definitions of the per-tap sections
   bool progress = false;              ///< a progress line with ETA on stderr (terminals only)
 };
 /// Throws InvalidArgument naming the field.
 void validate(const RunOptions& o);
-
-/// Section data of one tap: the centre of mass at the tap's start, and its "landing", the first
-/// downward crossing of its start height after it has risen (see docs/dem.md).
-struct TapRecord {
-  long long tap = 0;        ///< n (0-based)
-  double t_start = 0.0;     ///< tap start t_n (s)
-  double com_y = 0.0;       ///< centre of mass height at t_n (cm)
-  double com_v = 0.0;       ///< its velocity at t_n (cm/s)
-  double com_y_max = 0.0;   ///< highest centre of mass before the landing or the next tap (cm)
-  bool landed = false;      ///< whether a landing was seen before the next tap or the end of the run
-  double t_land = 0.0;      ///< landing time (s)
-  double delay = 0.0;       ///< t_land − t_n (s)
-  double phase = 0.0;       ///< delay × f for periodic taps or vibration, delay / τ for a single tap
-  double v_land = 0.0;      ///< centre of mass velocity at landing (cm/s, < 0)
-};
 
 /// What the time-step rule chose.
 struct TimeStepChoice {
@@ -66,7 +53,7 @@ struct RunResult {
   double initial_energy = 0.0;    ///< E0 (erg)
   std::vector<Sample> samples;    ///< at each output time (record_samples)
   std::vector<double> trajectories; ///< rows of (t, y_1..y_N, v_1..v_N) at output times, flattened
-  std::vector<TapRecord> taps;    ///< per tap (record_taps)
+  std::vector<TapSection> taps;   ///< per tap (record_taps)
   ColumnState final_state;        ///< the state at the end
   double particle_steps_per_second() const;
 };

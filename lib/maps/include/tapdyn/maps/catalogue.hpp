@@ -19,12 +19,14 @@
 #include "tapdyn/maps/logistic.hpp"
 #include "tapdyn/maps/lozi.hpp"
 #include "tapdyn/maps/standard.hpp"
+#include "tapdyn/maps/tapped_ball.hpp"
 
 namespace tapdyn::maps {
 
 /// Every map of the catalogue, in catalogue order.
 using AnyMap = std::variant<ComMap, HolmesMap, BouncingBallMap, StandardMap, LogisticMap,
-                            HenonMap, LoziMap, IkedaMap, DelayedLogisticMap>;
+                            HenonMap, LoziMap, IkedaMap, DelayedLogisticMap, TappedBallMap,
+                            TappedBallTwoRestitutionMap>;
 
 /// A parameter's name, default, allowed interval, units and meaning.
 struct ParameterInfo {

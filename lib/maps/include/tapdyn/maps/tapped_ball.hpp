@@ -1,0 +1,73 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+#include <Eigen/Core>
+#include <numbers>
+
+namespace tapdyn::maps {
+
+/// Events of one tap of TappedBallMap (the section data the DEM column's taps.dat also holds).
+/// Times are from the tap's start (s); heights above the floor's rest level (cm); velocities cm/s.
+struct TapBallEvents {
+  bool took_off = false;     ///< the ball left the floor in [0, T) for a flight of >= min_flight
+  double t_takeoff = 0.0;    ///< when (s after the tap's start)
+  double v_takeoff = 0.0;    ///< velocity just after take-off (cm/s)
+  double t_apex = 0.0;       ///< top of that flight (s after the tap's start)
+  double y_apex = 0.0;       ///< its height (cm)
+  bool impacted = false;     ///< the flight ended on the floor within two tap periods
+  double t_impact = 0.0;     ///< first floor contact after the take-off (s after the tap's start; > T if later)
+  double v_impact = 0.0;     ///< velocity just before it (cm/s)
+  bool in_flight_at_next_tap = false;  ///< the flight was still going at t = T
+  bool failed = false;       ///< the event search failed (root bracketing or an impact limit)
+};
+
+/// Exact tap-to-tap map of a ball on a floor driven by half-sine taps with rest between them:
+///   y_f(s) = a sin(π s/τ) for 0 <= s < τ, 0 for τ <= s < T   (s = time since the tap's start),
+/// the DEM's `periodic` floor (lib/dem/floor.hpp). The state is the ball's height above the floor's
+/// rest level and its velocity at a tap's start, the stroboscopic section at t = nT. Between impacts
+/// the ball flies freely under g; an impact with the floor moving at u maps w to u + e (u − w). A ball
+/// resting on the floor at a tap's start is launched by the floor's jump to u = aπ/τ with restitution
+/// e_launch: w = (1 + e_launch) aπ/τ. A ball carried by the floor leaves it where the floor's
+/// deceleration a(π/τ)² sin(πs/τ) exceeds g, and at s = τ the floor stops (velocity −aπ/τ → 0), an
+/// impact. On the resting floor the bounces are summed in closed form (the geometric sequence of
+/// flights 2w eᵏ/g reaches rest at s + 2w/(g(1 − e))); on the moving floor the impact is found by
+/// stepping with a lower bound on the gap to a bracket, then GSL's Brent solver (as BouncingBallMap),
+/// and a chatter whose rebound falls below 1e-9 of the scale velocity is taken as sticking.
+/// Units: cm, s (g in cm/s²). State components outside the physical domain (h < 0) have no image.
+/// A granular bed as one inelastic ball: A. Mehta and J. M. Luck, Phys. Rev. Lett. 65, 393 (1990);
+/// P. Douady, S. Fauve and C. Laroche, Europhys. Lett. 8, 621 (1989); both drive the ball with a
+/// sinusoidal table (BouncingBallMap). The tapped case differs: the floor rests between taps, so the
+/// ball can come to rest and is then launched afresh by the next tap, which is what makes the
+/// column's period-1 response robust; the launch is an impulsive jump of the floor's velocity.
+/// See also: BouncingBallMap, ComMap, docs/models.md.
+struct TappedBallMap {
+  using State = Eigen::Vector2d;  ///< (h height above the rest level (cm), v velocity (cm/s)) at a tap's start
+  double a = 0.2;          ///< tap amplitude a (cm); default: d = 0.2 cm, the paper's Fig. 2 tap
+  double tau = 0.05;       ///< tap duration τ (s)
+  double period = 0.1;     ///< tap period T (s), >= τ; default 10 Hz
+  double e = 0.9;          ///< restitution e of every impact, in (0, 1) (the launch too: e_launch = e)
+  double g = 981.0;        ///< gravitational acceleration (cm/s²)
+  double min_flight = 0.0; ///< events(): flights shorter than this (s) are not take-offs (the DEM's min_flight)
+
+  State operator()(const State& x) const;
+  /// Events of the tap starting from x (take-off, apex, impact), the DEM's section definitions.
+  TapBallEvents events(const State& x) const;
+};
+
+/// TappedBallMap with two restitutions: e for the impacts of a flying ball, e_launch for a ball
+/// resting on (carried by) the floor when the floor's velocity jumps (the tap's start and end). The
+/// DEM column shows a near-elastic launch ((1 + e) aπ/τ) and a near-inelastic landing (issue 13).
+struct TappedBallTwoRestitutionMap {
+  using State = Eigen::Vector2d;  ///< as TappedBallMap
+  double a = 0.2;          ///< tap amplitude a (cm)
+  double tau = 0.05;       ///< tap duration τ (s)
+  double period = 0.1;     ///< tap period T (s), >= τ
+  double e = 0.1;          ///< restitution of a flying ball's impacts, in (0, 1); default: a column's landing
+  double e_launch = 0.9;   ///< restitution of the launch of a resting ball, in [0, 1]
+  double g = 981.0;        ///< gravitational acceleration (cm/s²)
+  double min_flight = 0.0; ///< as TappedBallMap
+
+  State operator()(const State& x) const;
+  TapBallEvents events(const State& x) const;
+};
+
+}  // namespace tapdyn::maps
