@@ -93,7 +93,12 @@ void SectionTracker::observe(const ColumnState& s) {
     }
   }
   if (!contact_ && contact) {
-    if (flight_) {
+    const double u = floor_velocity(floor_, t);
+    if (flight_ && prev_v_ >= u) {
+      // The lowest sphere touches the floor while the column's centre of mass still moves away from
+      // it (v_com >= floor velocity): the column is loose, not landing; the flight goes on.
+      ++taps_[static_cast<std::size_t>(owner_)].chatters;
+    } else if (flight_) {
       TapSection& o = taps_[static_cast<std::size_t>(owner_)];
       // δ_0 crosses 0 between the steps at t − Δt and t: interpolate the contact instant.
       const double frac = prev_delta_ < d0 ? std::clamp(-prev_delta_ / (d0 - prev_delta_), 0.0, 1.0) : 1.0;

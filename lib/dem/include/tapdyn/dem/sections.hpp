@@ -28,7 +28,7 @@ struct TapSection {
   double com_y_start = 0.0;   ///< centre of mass height at t_start (cm): the stroboscopic section
   double com_v_start = 0.0;   ///< its velocity (cm/s)
   TapOutcome outcome = TapOutcome::stayed;
-  long long chatters = 0;     ///< floor separations shorter than min_flight in the window (not flights)
+  long long chatters = 0;     ///< separations shorter than min_flight, and floor contacts during a flight with the com still receding (v_com >= floor velocity)
   bool took_off = false;      ///< a flight started in the window
   double t_takeoff = 0.0;     ///< first step with zero floor force that starts a flight (s)
   double com_y_takeoff = 0.0; ///< centre of mass height there (cm)
@@ -37,7 +37,7 @@ struct TapSection {
   double t_apex = 0.0;        ///< time of the highest centre of mass of the flight (s)
   double com_y_apex = 0.0;    ///< that height (cm)
   bool impacted = false;      ///< the flight ended on the floor (possibly after the next tap's start)
-  double t_impact = 0.0;      ///< first floor contact after the flight (s), interpolated in the step
+  double t_impact = 0.0;      ///< first floor contact after the flight with the com approaching the floor (v_com < floor velocity) (s), interpolated
   double phase_impact = 0.0;  ///< (t_impact − t_start)/T: T the tap period (periodic), τ (single tap); > 1 if in_flight
   double v_impact = 0.0;      ///< centre of mass velocity just before the impact (cm/s, < 0)
   double floor_y_impact = 0.0;   ///< floor position at the impact (cm)
