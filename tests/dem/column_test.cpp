@@ -221,7 +221,9 @@ TEST_CASE("periodic taps: one section record per tap, at its start, each a fligh
     CHECK(t.t_impact > t.t_apex);
     CHECK(t.phase_impact > 0.0);
     CHECK(t.phase_impact < 1.0);
-    CHECK(t.v_impact < 0.0);
+    // a = 0.15 cm: the floor's deceleration a (pi/tau)^2 = 592 cm/s^2 < g, so the rising floor catches
+    // the column (com still rising, v_impact > 0): an impact is an approach, v_com < floor velocity.
+    CHECK(t.v_impact < t.floor_v_impact);
     CHECK(t.v_takeoff > 0.0);
     CHECK(t.com_y_apex > t.com_y_start + 0.05);
   }
