@@ -15,6 +15,9 @@ using namespace tapdyn;
 constexpr double jacobian_rtol = 1e-6;
 
 TEMPLATE_LIST_TEST_CASE("analytic Jacobian agrees with central differences", "[conformance]", maps::AnyMap) {
+  if constexpr (!has_jacobian<TestType>) {
+    return;  // no analytic Jacobian (e.g. the tapped balls): analyses use central differences
+  } else {
   const TestType m{};
   std::mt19937_64 rng(20261213);
   for (int i = 0; i < 200; ++i) {
@@ -24,6 +27,7 @@ TEMPLATE_LIST_TEST_CASE("analytic Jacobian agrees with central differences", "[c
     CAPTURE(x.transpose(), ja, jf);
     const double scale = std::max(1.0, ja.cwiseAbs().maxCoeff());
     REQUIRE((ja - jf).cwiseAbs().maxCoeff() <= jacobian_rtol * scale);
+  }
   }
 }
 

@@ -123,6 +123,8 @@ AnyMap make_map(std::string_view name, std::span<const Assignment> sets) {
           field = a.value;
         }
     });
+    // Constraints between parameters (e.g. the tapped ball's T_s >= tau_s), where a map has them.
+    if constexpr (requires { mm.check_parameters(); }) mm.check_parameters();
   }, m);
   return m;
 }

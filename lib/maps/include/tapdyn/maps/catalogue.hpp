@@ -20,12 +20,15 @@
 #include "tapdyn/maps/logistic.hpp"
 #include "tapdyn/maps/lozi.hpp"
 #include "tapdyn/maps/standard.hpp"
+#include "tapdyn/maps/tapped_ball.hpp"
+#include "tapdyn/maps/tapped_ball.hpp"
 
 namespace tapdyn::maps {
 
 /// Every built-in map, in catalogue order: the one registration of a map.
 using AnyMap = std::variant<ComMap, HolmesMap, BouncingBallMap, StandardMap, LogisticMap,
-                            HenonMap, LoziMap, IkedaMap, DelayedLogisticMap>;
+                            HenonMap, LoziMap, IkedaMap, DelayedLogisticMap, TappedBallMap,
+                            TappedBallTwoRestitutionMap>;
 
 /// The catalogue entry of a map is its `describe()` (tapdyn::SystemInfo, lib/core/system.hpp);
 /// the built-in maps join the process-wide SystemRegistry (kind SystemKind::map) in AnyMap's
