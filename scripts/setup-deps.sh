@@ -2,8 +2,8 @@
 # SPDX-License-Identifier: MIT
 # Install the Debian 12 packages tapdyn needs, and only those that are missing.
 # Idempotent: when everything is present it only runs dpkg-query (well under a second).
-# `--peers` also installs the benchmark-only peer codes (scripts/bench-flows.sh): SciPy for
-# Debian's /usr/bin/python3 and XPPAUT. The CI path (scripts/test.sh) never asks for them.
+# `--peers` also installs the benchmark-only peer codes: SciPy for Debian's /usr/bin/python3 and
+# XPPAUT (scripts/bench-flows.sh), LAMMPS (scripts/peers/lammps-column.sh). The CI path (scripts/test.sh) never asks for them.
 set -euo pipefail
 
 packages=(
@@ -24,6 +24,7 @@ if [ "${1:-}" = "--peers" ]; then
   packages+=(
     python3-scipy      # SciPy solve_ivp peer (scripts/peers/scipy_lorenz.py)
     xppaut             # XPPAUT batch-mode peer (scripts/peers/xppaut-lorenz.sh)
+    lammps             # LAMMPS granular peer of the DEM (scripts/peers/lammps-column.sh, docs/performance.md)
   )
 elif [ $# -gt 0 ]; then
   echo "setup-deps: unknown option '$1'; allowed: --peers" >&2

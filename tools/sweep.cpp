@@ -41,6 +41,8 @@ int run_dem(SweepFlags& f, CLI::App& sub) {
   c.param = parse_param_range(f.param, "--param");
   c.shard = parse_shard(f.shard, "--shard");
   c.threads = f.sys.threads;
+  // --transient (the map sweeps' flag) counts taps here: left out of period detection and --plot.
+  if (sub.get_option("--transient")->count() > 0) c.transient = f.config.orbit.transient;
   if (sub.get_option("--max-period")->count() > 0) c.period.max_period = f.config.orbit.max_period;
   if (sub.get_option("--period-tolerance")->count() > 0) c.period.tolerance = f.config.orbit.period_tolerance;
   app::validate(c);
@@ -151,15 +153,13 @@ cli::Subcommand add_sweep(CLI::App& app) {
   sub->add_option("--case", f->case_file, "--system dem-column: the DEM case file (TOML; units cm, g, s; "
                   "--set KEY=VALUE overrides its keys, --param sweeps a real-valued key)")->type_name("FILE");
   sub->add_option("--taps", f->dem.taps, "--system dem-column: taps per value")->default_val(200);
-  sub->add_option("--transient", f->dem.transient, "--system dem-column: taps left out of period detection and --plot")
-      ->default_val(50);
   f->section.add(*sub, 100);
   f->integ.add(*sub);
   cli::add_output_flags(*sub, f->sys, "points file");
   cli::add_thread_flag(*sub, f->sys);
   return {sub, [f, sub]() {
             if (f->sys.system == "dem-column") return run_dem(*f, *sub);
-            for (const char* flag : {"--case", "--taps", "--transient"})
+            for (const char* flag : {"--case", "--taps"})
               if (sub->get_option(flag)->count() > 0)
                 throw InvalidArgument(std::string(flag) + " applies to --system dem-column; " + f->sys.system +
                                       " is not the DEM column");

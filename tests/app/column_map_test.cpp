@@ -130,7 +130,7 @@ TEST_CASE("dem-column sweep: rows per tap, byte-identical for 1 and 2 threads an
     if (at != std::string::npos) b.erase(at);
     return b;
   };
-  CHECK(bb.find("# shard check: rows = 8") != std::string::npos);
+  CHECK(bb.find("# shard check: rows = 16") != std::string::npos);  // values 2 and 3, 8 taps each
   CHECK(rows_of(ba) + rows_of(bb) == b1);
   // 3 values × 8 taps, each row the value, status, period and 18 section columns.
   std::size_t rows = 0;

@@ -52,7 +52,7 @@ TEMPLATE_LIST_TEST_CASE("maps with constant det J have exactly the analytic valu
   if (!expected) return;
   std::mt19937_64 rng(11);
   for (int i = 0; i < 200; ++i) {
-    const auto j = m.jacobian(testing::random_state(m, rng));
+    const auto j = tapdyn::jacobian(m, testing::random_state(m, rng));  // maps with constant det have an analytic one
     // Derived bound for ad − bc in floating point: each entry carries <= ~2ε relative
     // error from its own evaluation, each product and the difference one more rounding:
     // |error| <= 8ε(|ad| + |bc|).
