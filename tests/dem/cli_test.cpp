@@ -51,6 +51,8 @@ TEST_CASE("tapdyn dem bad input: one line, exit 2, nothing written", "[unit]") {
       "--set diameter=-0.2",   "--set diameter=0",        "--set density=0",   "--set k1=0",
       "--set restitution=1.5", "--set tap_duration=0",    "--set tap_start=-1", "--set initial_gap=-0.1",
       "--set diamter=0.2",     "--case /nonexistent.toml", "--bogus",
+      // Issue 14: these overflowed the step count and ran "0 steps ... status ok".
+      "--set duration=1e13",   "--set k1=1e308",
   };
   for (const char* args : bad) {
     CAPTURE(args);

@@ -9,6 +9,7 @@
 
 #include "map_runs.hpp"
 #include "tapdyn/core/error.hpp"
+#include "tapdyn/core/system.hpp"
 #include "tapdyn/core/gnuplot.hpp"
 #include "tapdyn/core/number.hpp"
 #include "tapdyn/dem/output.hpp"
@@ -17,6 +18,16 @@
 namespace tapdyn::app {
 
 namespace {
+
+/// The DEM column stepped tap to tap, as an entry of the system catalogue (kind simulation):
+/// `tapdyn systems` lists it and `tapdyn sweep --system dem-column` runs it. Its parameters are
+/// the real-valued keys of a DEM case file (units cm, g, s), given with --case and --set.
+[[maybe_unused]] const SystemInfo& dem_column_entry = SystemRegistry::instance().add(
+    {.name = "dem-column", .kind = SystemKind::simulation,
+     .description = "the DEM column (Walton-Braun contacts, leapfrog) stepped tap to tap; section variables per tap: "
+                    "take-off, apex, impact (docs/methods/dem.md); parameters: the real-valued keys of --case FILE (cm, g, s)",
+     .source = "Walton & Braun, J. Rheol. 30, 949 (1986); section events: this toolkit (issue 13)",
+     .variables = {"com_y_start", "com_v_start", "rise", "v_takeoff", "phase_impact", "v_impact"}});
 
 /// Sets real-valued case key `key` to v; throws InvalidArgument if it is unknown or not a number.
 void set_key(dem::DemCase& c, const std::string& key, double v) {

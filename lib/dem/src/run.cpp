@@ -23,8 +23,19 @@ double overlap_limit(const ColumnParams& p, const RunOptions& o) {
 }
 
 long long step_count(double duration, double dt) {
+  // Work bound (issue 14): duration = 1e13, dt = 1e-300 or k1 = 1e308 overflowed the cast and
+  // ran "0 steps ... status ok".
+  constexpr double max_steps = 1e12;
+  if (!(dt > 0.0) || !std::isfinite(dt))
+    throw InvalidArgument("time step dt = " + format_double(dt) +
+                          " s (from the contact time of k1, density and diameter, over steps_per_contact); must be "
+                          "finite and > 0");
   // Round to the nearest step when duration is a multiple of dt up to round-off.
-  return static_cast<long long>(std::ceil(duration / dt - 1e-9));
+  const double n = std::ceil(duration / dt - 1e-9);
+  if (!std::isfinite(n) || n > max_steps)
+    throw InvalidArgument("case key duration = " + format_double(duration) + " s needs " + format_double(n) +
+                          " steps of dt = " + format_double(dt) + " s; at most 1e12 (shorten duration, or soften k1)");
+  return static_cast<long long>(n);
 }
 
 std::string violation_message(const ColumnState& s, double limit, const ColumnParams& p) {
