@@ -18,6 +18,7 @@ packages=(
   gnuplot-nox        # --plot pictures (pngcairo terminal)
   libbenchmark-dev   # Google Benchmark (benchmarks only)
   auto-07p gfortran  # AUTO-07p continuation peer check (it compiles Fortran equation files)
+  libopenmpi-dev openmpi-bin  # Open MPI 4.1: mpirun sweeps and scans over ranks (docs/scaling.md)
 )
 
 if [ "${1:-}" = "--peers" ]; then

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "subcommands.hpp"
+#include "tapdyn/app/distributed.hpp"
 #include "tapdyn/core/system.hpp"
 #include "tapdyn/core/version.hpp"
 
@@ -34,6 +35,8 @@ std::span<const SubcommandEntry> registered_subcommands() { return registry(); }
 int main(int argc, char** argv) {
   using tapdyn::tools::SubcommandEntry;
   gsl_set_error_handler_off();  // GSL's default handler aborts; library code checks return codes.
+  // MPI only when launched by mpirun (docs/scaling.md); otherwise nothing happens here.
+  tapdyn::app::distributed::Session mpi(&argc, &argv);
   CLI::App app{"tapdyn: dynamical analysis of multibody (granular) flows.\n"
                "Reduced maps of a tapped granular column, orbit diagrams and Lyapunov spectra.\n"
                "Exit status: 0 success, 1 numerical failure, 2 usage or input error."};
@@ -60,7 +63,7 @@ int main(int argc, char** argv) {
     std::cerr << "tapdyn: error: unknown subcommand '" << first << "'"
               << (near.empty() ? "" : " (did you mean '" + near + "'?)") << "; known: " << known
               << " (see 'tapdyn --help')\n";
-    return tapdyn::cli::exit_usage;
+    return mpi.finish(tapdyn::cli::exit_usage);
   }
   std::vector<tapdyn::cli::Subcommand> subs;
   if (chosen != nullptr) {
@@ -69,5 +72,5 @@ int main(int argc, char** argv) {
     subs.reserve(entries.size());
     for (const SubcommandEntry& e : entries) subs.push_back(e.add(app));
   }
-  return tapdyn::cli::run_main(app, subs, argc, argv);
+  return mpi.finish(tapdyn::cli::run_main(app, subs, argc, argv));
 }

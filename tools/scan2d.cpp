@@ -28,6 +28,8 @@ cli::Subcommand add_scan2d(CLI::App& app) {
   cli::bind_option(*sub, "lyapunov_transient", f->config.lyap.transient, "tangent-vector alignment before averaging");
   sub->add_option("--shard", f->shard, "compute only slice K of N (join with 'tapdyn merge')")->default_str("1/1")->type_name("K/N");
   sub->add_option("--status", f->status, "also write every cell's status, period and iterations (not merged by 'tapdyn merge')")->type_name("FILE");
+  sub->add_flag("--resume", f->config.dist.resume,
+                "complete an interrupted MPI (or --resume) run from its checkpoint OUTPUT.chunks (docs/scaling.md)");
   cli::add_output_flags(*sub, f->sys, "scan file");
   cli::add_thread_flag(*sub, f->sys);
   return {sub, [f]() {
@@ -42,13 +44,21 @@ cli::Subcommand add_scan2d(CLI::App& app) {
             c.shard = parse_shard(f->shard, "--shard");
             c.threads = f->sys.threads;
             app::validate(c);
-            cli::check_outputs(f->sys, {{f->status, "--status"}});
-            AtomicFile out(f->sys.output);
+            namespace dist = app::distributed;
+            // MPI workers compute; only rank 0 writes (workers' files are /dev/null).
+            const bool worker = dist::is_worker();
+            if (!worker) cli::check_outputs(f->sys, {{f->status, "--status"}});
+            c.dist.checkpoint = dist::checkpoint_dir(f->sys.output);
+            AtomicFile out(worker ? "/dev/null" : f->sys.output);
             std::unique_ptr<AtomicFile> status;
-            if (!f->status.empty()) status = std::make_unique<AtomicFile>(f->status);
-            const auto summary = app::run_scan2d(c, Provenance{"scan2d", cli::command_line(), {}, {}}, out, status.get());
+            if (!f->status.empty()) status = std::make_unique<AtomicFile>(worker ? "/dev/null" : f->status);
+            const auto summary = app::run_scan2d(
+                c, Provenance{"scan2d", dist::without_resume(cli::command_line()), {}, {}}, out, status.get());
+            if (worker) return cli::exit_ok;
             out.commit();
             if (status) status->commit();
+            dist::remove_checkpoint(c.dist.checkpoint);
+            if (dist::last_stats().used) cli::inform("scan2d", dist::last_stats().summary());
             cli::inform("scan2d", std::to_string(summary.orbits) + " cells: " + std::to_string(summary.ok) + " ok, " +
                                       std::to_string(summary.escaped) + " escaped, " +
                                       std::to_string(summary.non_finite) + " non-finite");

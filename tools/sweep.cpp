@@ -147,6 +147,8 @@ cli::Subcommand add_sweep(CLI::App& app) {
   sub->add_flag("--descending", f->config.descending, "visit the grid from TO down to FROM");
   sub->add_option("--shard", f->shard, "compute only slice K of N (job arrays; join with 'tapdyn merge')")
       ->type_name("K/N")->default_str("1/1");
+  sub->add_flag("--resume", f->config.dist.resume,
+                "complete an interrupted MPI (or --resume) run from its checkpoint OUTPUT.chunks (docs/scaling.md)");
   sub->add_option("--orbits", f->orbits, "also write the per-orbit table (status, period, iterations)")
       ->type_name("FILE");
   sub->add_option("--plot-var", f->plot_var, "variable drawn by --plot (default: the system's usual one)");
@@ -186,14 +188,21 @@ cli::Subcommand add_sweep(CLI::App& app) {
                 if (entry.variables[i] == f->plot_var) var = static_cast<int>(i);
               if (var < 0) throw InvalidArgument("--plot-var '" + f->plot_var + "' is not a variable of " + entry.name);
             }
-            cli::check_outputs(f->sys, {{f->orbits, "--orbits"}});
-            AtomicFile out(f->sys.output);
+            namespace dist = app::distributed;
+            // MPI workers compute; only rank 0 writes (workers' files are /dev/null).
+            const bool worker = dist::is_worker();
+            if (!worker) cli::check_outputs(f->sys, {{f->orbits, "--orbits"}});
+            c.dist.checkpoint = dist::checkpoint_dir(f->sys.output);
+            AtomicFile out(worker ? "/dev/null" : f->sys.output);
             std::unique_ptr<AtomicFile> orbits;
-            if (!f->orbits.empty()) orbits = std::make_unique<AtomicFile>(f->orbits);
-            Provenance prov{"sweep", cli::command_line(), {}, {}};
+            if (!f->orbits.empty()) orbits = std::make_unique<AtomicFile>(worker ? "/dev/null" : f->orbits);
+            Provenance prov{"sweep", dist::without_resume(cli::command_line()), {}, {}};
             const auto summary = app::run_sweep(c, prov, out, orbits.get(), true);
+            if (worker) return cli::exit_ok;
             out.commit();
             if (orbits) orbits->commit();
+            dist::remove_checkpoint(c.dist.checkpoint);
+            if (dist::last_stats().used) cli::inform("sweep", dist::last_stats().summary());
             std::string msg = std::to_string(summary.orbits) + " orbits: " + std::to_string(summary.ok) + " ok, " +
                               std::to_string(summary.escaped) + " escaped, " + std::to_string(summary.non_finite) +
                               " non-finite";

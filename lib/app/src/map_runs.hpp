@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common.hpp"
+#include "mpi_engine.hpp"
 #include "ordered_parallel.hpp"
 #include "tapdyn/analysis/lyapunov.hpp"
 #include "tapdyn/analysis/orbit.hpp"
@@ -118,6 +119,73 @@ struct MapRows {
   }
 };
 using Slot = OrderedSlot<MapRows>;
+
+inline std::string serialize(const MapRows& m) {
+  PayloadWriter w;
+  w.put(m.rows);
+  w.put(m.orows);
+  for (const long long v : {m.tally.orbits, m.tally.ok, m.tally.escaped, m.tally.non_finite}) w.put(static_cast<std::int64_t>(v));
+  w.put(m.tally.first_failure);
+  return std::move(w.bytes);
+}
+inline MapRows deserialize(std::string_view bytes) {
+  PayloadReader r{bytes};
+  MapRows m;
+  m.rows = r.get_string();
+  m.orows = r.get_string();
+  m.tally.orbits = r.get_int();
+  m.tally.ok = r.get_int();
+  m.tally.escaped = r.get_int();
+  m.tally.non_finite = r.get_int();
+  m.tally.first_failure = r.get_string();
+  return m;
+}
+
+/// The grid positions [begin, end) of a map run, in parallel, written in grid order to `out`
+/// (rows) and `out2` (orows, if given): on this process's threads (ordered_parallel), or, under
+/// MPI or with --resume, over the ranks (mpi_engine), with the same bytes. `run` carries the
+/// run's identity (file header) and `where(k)` names a position in error messages.
+template <class Compute>
+void run_rows(long long begin, long long end, int nt, const distributed::Options& dist, DistributedRun run,
+              Compute&& compute, AtomicFile& out, AtomicFile* out2, Tally& tally) {
+  if (!use_distributed(dist)) {
+    ordered_parallel<MapRows>(begin, end, nt, compute, [&](const Slot& sl) {
+      out.write(sl.rows);
+      if (out2) out2->write(sl.orows);
+      tally.merge(sl.tally);
+    });
+    return;
+  }
+  run.begin = begin;
+  run.end = end;
+  run.threads = nt;
+  run_distributed(
+      run, dist,
+      [&](long long a, long long b) {
+        MapRows acc;
+        ordered_parallel<MapRows>(
+            a, b, nt,
+            [&](long long k, Slot& sl) {
+              try {
+                compute(k, sl);
+              } catch (const std::exception& e) {
+                throw Error(run.where(k) + ": " + e.what());
+              }
+            },
+            [&](const Slot& sl) {
+              acc.rows += sl.rows;
+              acc.orows += sl.orows;
+              acc.tally.merge(sl.tally);
+            });
+        return serialize(acc);
+      },
+      [&](std::string_view payload) {
+        const MapRows m = deserialize(payload);
+        out.write(m.rows);
+        if (out2) out2->write(m.orows);
+        tally.merge(m.tally);
+      });
+}
 
 /// An orbit and, if asked and the orbit is ok, the Lyapunov spectrum from its final state,
 /// with the combined status, message and iteration count (shared by sweeps and scans).

@@ -32,7 +32,8 @@ std::vector<std::string> scan_columns(const ScanConfig& c) {
 
 namespace {
 template <class M>
-Tally scan_typed(const ScanConfig& c, const SystemInfo& entry, AtomicFile& out, AtomicFile* status_out) {
+Tally scan_typed(const ScanConfig& c, const SystemInfo& entry, AtomicFile& out, AtomicFile* status_out,
+                 const std::string& identity) {
   using State = state_t<M>;
   const long long n2 = c.param2.count;
   const long long size = c.param.count * n2;
@@ -43,8 +44,15 @@ Tally scan_typed(const ScanConfig& c, const SystemInfo& entry, AtomicFile& out, 
   Progress progress("scan2d", end - begin);
   const int nt = nthreads(c.threads);
   Tally tally;
-  ordered_parallel<MapRows>(
-      begin, end, nt,
+  DistributedRun run;
+  run.identity = identity;
+  run.what = "scan2d";
+  run.where = [&](long long k) {
+    return "at " + c.param.name + " = " + format_double(c.param.value(k / n2)) + ", " + c.param2.name + " = " +
+           format_double(c.param2.value(k % n2)) + " (grid index " + std::to_string(k) + ")";
+  };
+  run_rows(
+      begin, end, nt, c.dist, run,
       [&](long long k, Slot& sl) {
         const long long i1 = k / n2, i2 = k % n2;
         const double v1 = c.param.value(i1), v2 = c.param2.value(i2);
@@ -89,11 +97,7 @@ Tally scan_typed(const ScanConfig& c, const SystemInfo& entry, AtomicFile& out, 
         }
         r += '\n';
       },
-      [&](const Slot& sl) {
-        out.write(sl.rows);
-        if (status_out) status_out->write(sl.orows);
-        tally.merge(sl.tally);
-      });
+      out, status_out, tally);
   return tally;
 }
 }  // namespace
@@ -110,7 +114,8 @@ SweepSummary run_scan2d(const ScanConfig& c, Provenance base, AtomicFile& out, A
   if (!c.shard.whole()) base.add("shard", shard_text(c.shard, c.param.count * c.param2.count));
   status_legend(base);
   base.note("rows: one per grid cell whose orbit has status ok (others: see the status file); blank line between outer values");
-  out.write(table_header(base, scan_columns(c)));
+  const std::string header = table_header(base, scan_columns(c));
+  out.write(header);
   if (status) status->write(table_header(base, {c.param.name, c.param2.name, "status", "period", "iterations"}));
   // A shard's body ends in a line with its row count and hash, which merge verifies.
   if (!c.shard.whole()) {
@@ -121,7 +126,7 @@ SweepSummary run_scan2d(const ScanConfig& c, Provenance base, AtomicFile& out, A
   const Tally t = std::visit(
       [&](const auto& m) {
         using M = std::decay_t<decltype(m)>;
-        return scan_typed<M>(c, entry, out, status);
+        return scan_typed<M>(c, entry, out, status, header);
       },
       proto);
   out.finish_digest();

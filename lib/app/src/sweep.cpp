@@ -86,7 +86,7 @@ void one_orbit(const SweepConfig& c, const M& map, double pval, int ic_index, co
 
 template <class M>
 Tally sweep_typed(const SweepConfig& c, const SystemInfo& entry, AtomicFile& points, AtomicFile* orbits,
-                  bool show_progress) {
+                  bool show_progress, const std::string& identity) {
   using State = state_t<M>;
   const long long size = c.param.count;
   const long long begin = c.shard.begin(size), end = c.shard.end(size);
@@ -132,8 +132,15 @@ Tally sweep_typed(const SweepConfig& c, const SystemInfo& entry, AtomicFile& poi
     return tally;
   }
   // Independent grid values: computed in parallel, written in grid order.
-  ordered_parallel<MapRows>(
-      begin, end, nt,
+  DistributedRun run;
+  run.identity = identity;
+  run.what = "sweep";
+  run.where = [&](long long k) {
+    return "at " + c.param.name + " = " + format_double(c.param.value(grid_index(k))) + " (grid index " +
+           std::to_string(grid_index(k)) + ")";
+  };
+  run_rows(
+      begin, end, nt, c.dist, run,
       [&](long long k, Slot& sl) {
         const long long gi = grid_index(k);
         const double v = c.param.value(gi);
@@ -145,11 +152,7 @@ Tally sweep_typed(const SweepConfig& c, const SystemInfo& entry, AtomicFile& poi
         }
         progress.advance();
       },
-      [&](const Slot& sl) {
-        points.write(sl.rows);
-        if (orbits) orbits->write(sl.orows);
-        tally.merge(sl.tally);
-      });
+      points, orbits, tally);
   return tally;
 }
 
@@ -173,6 +176,9 @@ void validate(const SweepConfig& c) {
   if (c.warm_start && !c.shard.whole()) {
     throw InvalidArgument("--warm-start makes each grid value start from the previous one, so the grid cannot be "
                           "split with --shard; run it whole");
+  }
+  if (c.warm_start && (distributed::size() > 1 || c.dist.resume)) {
+    throw InvalidArgument("--warm-start is sequential along the grid: run it as one process, without mpirun and --resume");
   }
   if (c.shard.count > c.param.count) {
     throw InvalidArgument("--shard " + std::to_string(c.shard.index) + "/" + std::to_string(c.shard.count) +
@@ -212,7 +218,8 @@ SweepSummary run_sweep(const SweepConfig& c, Provenance base, AtomicFile& points
   if (!c.shard.whole()) base.add("shard", shard_text(c.shard, c.param.count));
   status_legend(base);
   base.note("rows: one per recorded point of every orbit with status ok; n counts map iterations");
-  points.write(table_header(base, sweep_columns(c)));
+  const std::string header = table_header(base, sweep_columns(c));
+  points.write(header);
   if (orbits) orbits->write(table_header(base, orbit_columns(c.param.name, entry)));
   // A shard's body ends in a line with its row count and hash, which merge verifies.
   if (!c.shard.whole()) {
@@ -223,7 +230,7 @@ SweepSummary run_sweep(const SweepConfig& c, Provenance base, AtomicFile& points
   const Tally t = std::visit(
       [&](const auto& m) {
         using M = std::decay_t<decltype(m)>;
-        return sweep_typed<M>(c, entry, points, orbits, show_progress);
+        return sweep_typed<M>(c, entry, points, orbits, show_progress, header);
       },
       proto);
   points.finish_digest();

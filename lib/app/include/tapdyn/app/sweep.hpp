@@ -7,6 +7,7 @@
 
 #include "tapdyn/analysis/lyapunov.hpp"
 #include "tapdyn/analysis/orbit.hpp"
+#include "tapdyn/app/distributed.hpp"
 #include "tapdyn/core/progress.hpp"
 #include "tapdyn/core/spec.hpp"
 #include "tapdyn/core/table.hpp"
@@ -29,6 +30,7 @@ struct SweepConfig {
   bool descending = false;                 ///< visit the grid from TO down to FROM
   Shard shard;                             ///< contiguous slice of the grid (in visiting order)
   int threads = 0;                         ///< OpenMP threads (0: the runtime's default)
+  distributed::Options dist;               ///< MPI ranks' checkpoint and --resume (docs/scaling.md)
 };
 
 /// Throws InvalidArgument naming the first bad field (unknown system or parameter,
@@ -62,6 +64,7 @@ struct ScanConfig {
                                  .escape_radius = 1e8};
   Shard shard;
   int threads = 0;
+  distributed::Options dist;               ///< MPI ranks' checkpoint and --resume (docs/scaling.md)
 };
 void validate(const ScanConfig& c);
 std::vector<std::string> scan_columns(const ScanConfig& c);
