@@ -104,3 +104,10 @@ add_test(NAME package.consumer
     -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
     -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
 set_tests_properties(package.consumer PROPERTIES LABELS package TIMEOUT 240)
+
+# MPI runs (mpirun -np 1..4 oversubscribed, kill and --resume): prints "SKIPPED:" without mpirun.
+if(TAPDYN_WITH_MPI)
+  add_test(NAME tools.mpi COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_test.sh $<TARGET_FILE:tapdyn>)
+  set_tests_properties(tools.mpi PROPERTIES LABELS tools SKIP_REGULAR_EXPRESSION "SKIPPED:" TIMEOUT 300
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif()

@@ -94,9 +94,11 @@ std::string hex(std::uint64_t v) {
   return buf;
 }
 
-/// Test hook (docs/scaling.md): TAPDYN_FAULT=kill:RANK:CHUNK or throw:RANK:CHUNK makes that
-/// rank die (SIGKILL) or throw when it is handed that chunk.
-void maybe_fault(long long chunk) {
+/// Test hook (docs/scaling.md): TAPDYN_FAULT=kill:RANK:K or throw:RANK:K makes that rank die
+/// (SIGKILL) or throw when it is handed its K-th chunk (counted from 1 on that rank).
+void maybe_fault() {
+  static std::atomic<long long> handed{0};
+  const long long chunk = ++handed;
   const char* f = std::getenv("TAPDYN_FAULT");
   if (f == nullptr || *f == '\0') return;
   char kind[8] = {};
@@ -364,7 +366,7 @@ void work(const DistributedRun& run, const ChunkCompute& compute) {
     const double t0 = now_s();
     PayloadWriter w;
     try {
-      maybe_fault(i);
+      maybe_fault();
       const std::string payload = compute(a, b);
       w.put(static_cast<std::int64_t>(i));
       w.put(static_cast<std::int64_t>((now_s() - t0) * 1e9));
@@ -427,7 +429,7 @@ void manage(const DistributedRun& run, const distributed::Options& o, const Chun
       const long long a = run.begin + i * cs, b = std::min(run.end, a + cs);
       const double t0 = now_s();
       try {
-        maybe_fault(i);
+        maybe_fault();
         std::string p = compute(a, b);
         std::lock_guard<std::mutex> lk(mu);
         local_busy += now_s() - t0;
