@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# Strong scaling of MPI runs (docs/scaling.md, docs/performance.md): the demo's com-map sweep
+# as the plain executable (1 thread), mpirun -np 1 and -np 2 (1 thread per rank), and -np 4
+# oversubscribed (correctness only, on a 2-core machine), interleaved, BENCH_REPEAT runs each
+# (default 3). Prints min and median wall times, the speed-up 1 -> 2 ranks, the imbalance line
+# of each MPI run, the load average before and after, and checks every output against the
+# plain run byte for byte.
+# Knobs: TAPDYN (executable; default build/ci/tools/tapdyn), BENCH_REPEAT, BENCH_COUNT (grid
+# values, default 1300 as in the demo).
+set -euo pipefail
+here=$(cd "$(dirname "$0")/.." && pwd)
+exe=$(realpath "${TAPDYN:-$here/build/ci/tools/tapdyn}")
+repeat=${BENCH_REPEAT:-3}
+count=${BENCH_COUNT:-1300}
+command -v mpirun >/dev/null || { echo "bench-mpi: mpirun not found (scripts/setup-deps.sh)" >&2; exit 2; }
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader
+args="sweep --system com-map --param gamma=0:65:$count --ic 1,0.5 --random-ics 3 --seed 1 --transient 5000 --record 100 --lyapunov --lyapunov-iterations 5000 --threads 1 -o out.dat"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+echo "bench-mpi: $exe $args"
+echo "bench-mpi: load before: $(cut -d' ' -f1-3 /proc/loadavg), $(nproc) CPUs"
+declare -A times
+one() {  # name, command...
+  local name=$1; shift
+  mkdir -p "$work/$name"
+  local t0 t1
+  t0=$EPOCHREALTIME
+  (cd "$work/$name" && "$@" $args 2>"$work/$name.err")
+  t1=$EPOCHREALTIME
+  times[$name]+="$(echo "$t1 - $t0" | bc) "
+  if [ "$name" != plain ]; then
+    cmp -s "$work/plain/out.dat" "$work/$name/out.dat" || { echo "bench-mpi: $name output differs from the plain run" >&2; exit 1; }
+  fi
+}
+for ((i = 0; i < repeat; ++i)); do
+  one plain "$exe"
+  one np1 mpirun --bind-to core -np 1 "$exe"
+  one np2 mpirun --bind-to core -np 2 "$exe"
+  one np4 mpirun --oversubscribe --bind-to none -np 4 "$exe"
+done
+stat() { tr ' ' '\n' <<<"$1" | grep . | sort -g | awk '{a[NR]=$1} END {printf "%.3f %.3f", a[1], a[int((NR+1)/2)]}'; }
+for n in plain np1 np2 np4; do
+  read -r mn md <<<"$(stat "${times[$n]}")"
+  printf "bench-mpi: %-5s min %s s  median %s s   %s\n" "$n" "$mn" "$md" "$(grep -o 'ranks.*' "$work/$n.err" | head -1)"
+  eval "min_$n=$mn; med_$n=$md"
+done
+echo "bench-mpi: speed-up plain -> 2 ranks (median): $(echo "scale=3; $med_plain / $med_np2" | bc)  (min: $(echo "scale=3; $min_plain / $min_np2" | bc))"
+echo "bench-mpi: speed-up 1 -> 2 ranks (median): $(echo "scale=3; $med_np1 / $med_np2" | bc)  (min: $(echo "scale=3; $min_np1 / $min_np2" | bc))"
+echo "bench-mpi: all outputs byte-identical to the plain run"
+echo "bench-mpi: load after: $(cut -d' ' -f1-3 /proc/loadavg)"
