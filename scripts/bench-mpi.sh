@@ -42,7 +42,7 @@ done
 stat() { tr ' ' '\n' <<<"$1" | grep . | sort -g | awk '{a[NR]=$1} END {printf "%.3f %.3f", a[1], a[int((NR+1)/2)]}'; }
 for n in plain np1 np2 np4; do
   read -r mn md <<<"$(stat "${times[$n]}")"
-  printf "bench-mpi: %-5s min %s s  median %s s   %s\n" "$n" "$mn" "$md" "$(grep -o 'ranks.*' "$work/$n.err" | head -1)"
+  printf "bench-mpi: %-5s min %s s  median %s s   %s\n" "$n" "$mn" "$md" "$(grep -o '[0-9]* ranks\? x.*' "$work/$n.err" | head -1)"
   eval "min_$n=$mn; med_$n=$md"
 done
 echo "bench-mpi: speed-up plain -> 2 ranks (median): $(echo "scale=3; $med_plain / $med_np2" | bc)  (min: $(echo "scale=3; $min_plain / $min_np2" | bc))"

@@ -39,9 +39,9 @@ for k in 1 2 3 4; do
 done
 echo "ok: sweep and scan2d byte-identical for the plain executable and -np 1, 2, 3, 4"
 
-# A rank killed at its 10th chunk (SIGKILL, the test hook of mpi_engine.cpp).
+# A rank killed at its 3rd chunk (SIGKILL, the test hook of mpi_engine.cpp).
 rc=0
-run_in kill env TAPDYN_FAULT=kill:1:10 mpirun --oversubscribe --allow-run-as-root -np 2 "$exe" $sweep -o out.dat \
+run_in kill env TAPDYN_FAULT=kill:1:3 mpirun --oversubscribe --allow-run-as-root -np 2 "$exe" $sweep -o out.dat \
   2>"$work/kill.err" || rc=$?
 [ "$rc" -ne 0 ] || fail "killed rank: the run exited 0"
 grep -q "on rank 1" "$work/kill.err" || { cat "$work/kill.err"; fail "killed rank: the lost chunk of rank 1 is not named"; }

@@ -24,6 +24,8 @@
 #include <mutex>
 #include <sstream>
 #include <thread>
+#include <tuple>
+#include <algorithm>
 #include <vector>
 
 #include "tapdyn/core/error.hpp"
@@ -248,7 +250,7 @@ std::uint64_t fnv1a(std::string_view s, std::uint64_t h) {
 
 bool use_distributed(const distributed::Options& o) { return g_size > 1 || o.resume; }
 
-long long chunk_positions(long long n) { return std::max<long long>(1, n / 512); }
+long long chunk_positions(long long n, int threads) { return std::max<long long>(std::max(1, threads), n / 512); }
 
 namespace {
 
@@ -275,7 +277,7 @@ class Checkpoint {
       std::ifstream in(manifest);
       std::string first;
       if (!std::getline(in, first) || first != header_) {
-        throw InvalidArgument("--resume: checkpoint '" + dir_ + "' was made by a different command or grid " +
+        throw InvalidArgument("--resume: checkpoint '" + dir_ + "' was made by a different command, grid or thread count " +
                               "(manifest '" + first + "', this run '" + header_ + "'); remove it or rerun its command");
       }
       std::string word;
@@ -341,9 +343,8 @@ std::string chunk_words(const DistributedRun& run, long long i, long long cs) {
 
 #ifdef TAPDYN_WITH_MPI
 /// A worker rank: asks for chunks, computes them, sends them back, until told to stop.
-void work(const DistributedRun& run, const ChunkCompute& compute) {
+void work(const ChunkCompute& compute) {
   g_released = true;
-  const long long cs = chunk_positions(run.end - run.begin);
   MPI_Send(nullptr, 0, MPI_BYTE, 0, tag_ready, MPI_COMM_WORLD);
   for (;;) {
     MPI_Status st;
@@ -351,18 +352,22 @@ void work(const DistributedRun& run, const ChunkCompute& compute) {
       g_abandoned = true;
       std::_Exit(1);
     }
-    std::int64_t v = 0;
-    MPI_Recv(&v, 1, MPI_INT64_T, 0, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    // tag_work: chunk index and its positions [a, b) (the manager's chunk size rules, whatever
+    // this rank's thread count); tag_stop: the exit code (0: done).
+    std::int64_t v[3] = {0, 0, 0};
+    int got = 0;
+    MPI_Get_count(&st, MPI_INT64_T, &got);
+    MPI_Recv(v, 3, MPI_INT64_T, 0, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
     if (st.MPI_TAG == tag_stop) {
-      if (v != 0) {  // the run failed (rank 0 says why): leave with its code
+      if (v[0] != 0) {  // the run failed (rank 0 says why): leave with its code
         MPI_Finalize();
         g_mpi = false;
-        std::_Exit(static_cast<int>(v));
+        std::_Exit(static_cast<int>(v[0]));
       }
       return;
     }
-    const long long i = v;
-    const long long a = run.begin + i * cs, b = std::min(run.end, a + cs);
+    const long long i = v[0], a = v[1], b = v[2];
+    (void)got;
     const double t0 = now_s();
     PayloadWriter w;
     try {
@@ -386,7 +391,7 @@ void work(const DistributedRun& run, const ChunkCompute& compute) {
 void manage(const DistributedRun& run, const distributed::Options& o, const ChunkCompute& compute,
             const ChunkEmit& emit) {
   const double wall0 = now_s();
-  const long long n = run.end - run.begin, cs = chunk_positions(n);
+  const long long n = run.end - run.begin, cs = chunk_positions(n, run.threads);
   const long long n_chunks = (n + cs - 1) / cs;
   Checkpoint cp(o.checkpoint, "tapdyn-checkpoint 1 " + run.what + " fingerprint " + hex(fnv1a(run.identity)) +
                                   " positions " + std::to_string(run.begin) + ".." + std::to_string(run.end) +
@@ -403,6 +408,7 @@ void manage(const DistributedRun& run, const distributed::Options& o, const Chun
   long long local_chunk = -1;
   bool local_finished = false;
   double local_busy = 0;
+  std::vector<std::tuple<long long, int, double>> local_trace;
   auto take = [&]() -> long long {  // caller holds mu
     if (failure.chunk != LLONG_MAX) return -1;
     while (next < n_chunks && taken[static_cast<std::size_t>(next)]) ++next;
@@ -414,7 +420,13 @@ void manage(const DistributedRun& run, const distributed::Options& o, const Chun
     if (i < failure.chunk) failure = {i, msg};
   };
 
+  // With the fault hook set (tests), rank 0 starts computing only once every worker asked for
+  // work, so a worker's K-th chunk exists however late it started.
+  std::atomic<int> n_ready{0};
+  const bool hold = std::getenv("TAPDYN_FAULT") != nullptr;
   std::thread local([&] {
+    while (hold && n_ready.load() < g_size - 1 && g_signal == 0)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
     for (;;) {
       long long i;
       {
@@ -433,6 +445,7 @@ void manage(const DistributedRun& run, const distributed::Options& o, const Chun
         std::string p = compute(a, b);
         std::lock_guard<std::mutex> lk(mu);
         local_busy += now_s() - t0;
+        local_trace.emplace_back(i, 0, now_s() - t0);
         local_done.emplace_back(i, std::move(p));
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lk(mu);
@@ -445,6 +458,8 @@ void manage(const DistributedRun& run, const distributed::Options& o, const Chun
   std::vector<long long> in_flight(static_cast<std::size_t>(g_size), -1);
   std::vector<char> stopped(static_cast<std::size_t>(g_size), 0);
   std::vector<double> busy(static_cast<std::size_t>(g_size), 0.0);
+  // TAPDYN_MPI_TRACE=FILE: one line "chunk rank seconds" per computed chunk (docs/scaling.md's cost distribution).
+  std::vector<std::tuple<long long, int, double>> trace;
   int n_stopped = 1;  // rank 0 itself
   long long emitted = 0;
   std::string interrupted;
@@ -480,9 +495,12 @@ void manage(const DistributedRun& run, const distributed::Options& o, const Chun
         const std::string msg = recv_bytes(st);
         PayloadReader rd{msg};
         bool wants_work = true;
+        if (st.MPI_TAG == tag_ready) ++n_ready;
         if (st.MPI_TAG == tag_result) {
           const long long i = rd.get_int();
-          busy[ur] += static_cast<double>(rd.get_int()) * 1e-9;
+          const double t = static_cast<double>(rd.get_int()) * 1e-9;
+          busy[ur] += t;
+          trace.emplace_back(i, r, t);
           in_flight[ur] = -1;
           store(i, msg.substr(rd.at));
         } else if (st.MPI_TAG == tag_fail) {
@@ -492,6 +510,7 @@ void manage(const DistributedRun& run, const distributed::Options& o, const Chun
           fail(i, chunk_words(run, i, cs) + " on rank " + std::to_string(r) + ": " + std::string(rd.get_string()));
         } else if (st.MPI_TAG == tag_gone) {
           std::lock_guard<std::mutex> lk(mu);
+          ++n_ready;
           fail(-1, "rank " + std::to_string(r) + " ended before the run started (exit " +
                        std::to_string(msg.size() >= 8 ? rd.get_int() : -1) + "); run it alone to see its message");
           stopped[ur] = 1;
@@ -507,8 +526,9 @@ void manage(const DistributedRun& run, const distributed::Options& o, const Chun
             failed = failure.chunk != LLONG_MAX;
           }
           if (i >= 0) {
-            const std::int64_t v = i;
-            MPI_Send(&v, 1, MPI_INT64_T, r, tag_work, MPI_COMM_WORLD);
+            const std::int64_t a = run.begin + i * cs;
+            const std::int64_t v[3] = {i, a, std::min<std::int64_t>(run.end, a + cs)};
+            MPI_Send(v, 3, MPI_INT64_T, r, tag_work, MPI_COMM_WORLD);
             in_flight[ur] = i;
           } else {
             const std::int64_t v = failed ? 1 : 0;
@@ -579,6 +599,13 @@ void manage(const DistributedRun& run, const distributed::Options& o, const Chun
                                                 : ""));
   }
   busy[0] = local_busy;
+  if (const char* tf = std::getenv("TAPDYN_MPI_TRACE"); tf != nullptr && *tf != '\0') {
+    trace.insert(trace.end(), local_trace.begin(), local_trace.end());
+    std::sort(trace.begin(), trace.end());
+    std::ofstream f(tf);
+    f << "# chunk rank seconds (" << cs << " positions per chunk)\n";
+    for (const auto& [i, r, t] : trace) f << i << ' ' << r << ' ' << t << '\n';
+  }
   distributed::Stats s;
   s.used = true;
   s.ranks = g_size;
@@ -603,7 +630,7 @@ void run_distributed(const DistributedRun& run, const distributed::Options& o, c
   if (run.begin >= run.end) return;
 #ifdef TAPDYN_WITH_MPI
   if (g_rank > 0) {
-    work(run, compute);
+    work(compute);
     return;
   }
 #endif

@@ -33,9 +33,10 @@ struct DistributedRun {
 /// True when a run should take the distributed engine: more than one rank, or --resume.
 bool use_distributed(const distributed::Options& o);
 
-/// Positions per chunk: a function of the grid slice only (not of ranks or threads), so a
-/// checkpoint can be resumed with any number of ranks. About 512 chunks per run.
-long long chunk_positions(long long n);
+/// Positions per chunk: n/512 (about 512 chunks per run), at least one per thread of a rank so
+/// that a chunk keeps the rank's threads busy. It does not depend on the number of ranks, so a
+/// checkpoint can be resumed with any number of ranks (and the same threads per rank).
+long long chunk_positions(long long n, int threads);
 
 /// Runs the distributed engine. On rank 0 emit is called for every chunk in order and the
 /// function returns when all are written; a failing position (exception) stops the run and
