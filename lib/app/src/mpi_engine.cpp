@@ -62,14 +62,21 @@ bool launched_by_mpirun() {
 void send_bytes(int to, int tag, std::string_view bytes) {
   if (bytes.size() > static_cast<std::size_t>(INT_MAX)) throw Error("MPI message over 2 GiB; use a larger grid split");
   // MPI_Send takes a non-const buffer in old signatures; Open MPI 4 takes const void*.
-  MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, to, tag, MPI_COMM_WORLD);
+  if (MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, to, tag, MPI_COMM_WORLD) != MPI_SUCCESS)
+    g_signal = -1;  // a peer is gone: handled like SIGTERM
+}
+void send_ints(const std::int64_t* v, int n, int to, int tag) {
+  if (MPI_Send(v, n, MPI_INT64_T, to, tag, MPI_COMM_WORLD) != MPI_SUCCESS) g_signal = -1;
 }
 /// Waits for a message (polling with short sleeps: Open MPI's blocking receive spins a core
 /// that the compute threads need). Returns false if a signal arrived first.
 bool probe(int from, MPI_Status& st, bool wait) {
   int flag = 0;
   for (;;) {
-    MPI_Iprobe(from, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
+    if (MPI_Iprobe(from, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st) != MPI_SUCCESS) {
+      g_signal = -1;  // a peer is gone (MPI_ERRORS_RETURN): handled like SIGTERM
+      return false;
+    }
     if (flag) return true;
     if (!wait || g_signal != 0) return false;
     std::this_thread::sleep_for(std::chrono::microseconds(200));
@@ -79,7 +86,9 @@ std::string recv_bytes(const MPI_Status& probed) {
   int n = 0;
   MPI_Get_count(&probed, MPI_BYTE, &n);
   std::string s(static_cast<std::size_t>(n), '\0');
-  MPI_Recv(s.data(), n, MPI_BYTE, probed.MPI_SOURCE, probed.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  if (MPI_Recv(s.data(), n, MPI_BYTE, probed.MPI_SOURCE, probed.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE) !=
+      MPI_SUCCESS)
+    g_signal = -1;
   return s;
 }
 #endif
@@ -123,6 +132,8 @@ Session::Session(int* argc, char*** argv) {
   g_mpi = true;
   MPI_Comm_rank(MPI_COMM_WORLD, &g_rank);
   MPI_Comm_size(MPI_COMM_WORLD, &g_size);
+  // A failed call returns (a dead peer), so rank 0 can say what was lost instead of aborting.
+  MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
   if (g_size > 1) {
     // Each rank owns the CPUs mpirun gave it; tapdyn's own pinning assumes a whole machine.
     ::setenv("TAPDYN_PIN", "0", 1);
@@ -528,11 +539,11 @@ void manage(const DistributedRun& run, const distributed::Options& o, const Chun
           if (i >= 0) {
             const std::int64_t a = run.begin + i * cs;
             const std::int64_t v[3] = {i, a, std::min<std::int64_t>(run.end, a + cs)};
-            MPI_Send(v, 3, MPI_INT64_T, r, tag_work, MPI_COMM_WORLD);
+            send_ints(v, 3, r, tag_work);
             in_flight[ur] = i;
           } else {
             const std::int64_t v = failed ? 1 : 0;
-            MPI_Send(&v, 1, MPI_INT64_T, r, tag_stop, MPI_COMM_WORLD);
+            send_ints(&v, 1, r, tag_stop);
             stopped[ur] = 1;
             ++n_stopped;
           }
@@ -566,7 +577,8 @@ void manage(const DistributedRun& run, const distributed::Options& o, const Chun
           if (in_flight[static_cast<std::size_t>(r)] >= 0)
             lost += "\n  " + chunk_words(run, in_flight[static_cast<std::size_t>(r)], cs) + " on rank " + std::to_string(r);
         const long long saved = emitted + static_cast<long long>(ready.size());
-        interrupted = run.what + " interrupted (signal " + std::to_string(g_signal) +
+        interrupted = run.what + " interrupted (" +
+                      (g_signal < 0 ? std::string("MPI error") : "signal " + std::to_string(g_signal)) +
                       ": a rank died or the job was stopped); chunks lost in flight:" + (lost.empty() ? " none" : lost) +
                       "\n  " + std::to_string(saved) + " of " + std::to_string(n_chunks) + " chunks finished" +
                       (cp.enabled() ? ", checkpointed in '" + o.checkpoint + "'; rerun the same command with --resume"
