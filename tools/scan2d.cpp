@@ -45,13 +45,13 @@ cli::Subcommand add_scan2d(CLI::App& app) {
             c.threads = f->sys.threads;
             app::validate(c);
             namespace dist = app::distributed;
-            // MPI workers compute; only rank 0 writes (workers' files are /dev/null).
+            // MPI workers compute; only rank 0 writes (workers' files discard what they get).
             const bool worker = dist::is_worker();
             if (!worker) cli::check_outputs(f->sys, {{f->status, "--status"}});
             c.dist.checkpoint = dist::checkpoint_dir(f->sys.output);
-            AtomicFile out(worker ? "/dev/null" : f->sys.output);
+            AtomicFile out = worker ? AtomicFile(AtomicFile::Discard{}) : AtomicFile(f->sys.output);
             std::unique_ptr<AtomicFile> status;
-            if (!f->status.empty()) status = std::make_unique<AtomicFile>(worker ? "/dev/null" : f->status);
+            if (!f->status.empty()) status = (worker ? std::make_unique<AtomicFile>(AtomicFile::Discard{}) : std::make_unique<AtomicFile>(f->status));
             const auto summary = app::run_scan2d(
                 c, Provenance{"scan2d", dist::without_resume(cli::command_line()), {}, {}}, out, status.get());
             if (worker) return cli::exit_ok;

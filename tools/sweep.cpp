@@ -189,13 +189,13 @@ cli::Subcommand add_sweep(CLI::App& app) {
               if (var < 0) throw InvalidArgument("--plot-var '" + f->plot_var + "' is not a variable of " + entry.name);
             }
             namespace dist = app::distributed;
-            // MPI workers compute; only rank 0 writes (workers' files are /dev/null).
+            // MPI workers compute; only rank 0 writes (workers' files discard what they get).
             const bool worker = dist::is_worker();
             if (!worker) cli::check_outputs(f->sys, {{f->orbits, "--orbits"}});
             c.dist.checkpoint = dist::checkpoint_dir(f->sys.output);
-            AtomicFile out(worker ? "/dev/null" : f->sys.output);
+            AtomicFile out = worker ? AtomicFile(AtomicFile::Discard{}) : AtomicFile(f->sys.output);
             std::unique_ptr<AtomicFile> orbits;
-            if (!f->orbits.empty()) orbits = std::make_unique<AtomicFile>(worker ? "/dev/null" : f->orbits);
+            if (!f->orbits.empty()) orbits = (worker ? std::make_unique<AtomicFile>(AtomicFile::Discard{}) : std::make_unique<AtomicFile>(f->orbits));
             Provenance prov{"sweep", dist::without_resume(cli::command_line()), {}, {}};
             const auto summary = app::run_sweep(c, prov, out, orbits.get(), true);
             if (worker) return cli::exit_ok;

@@ -96,7 +96,18 @@ void unregister_temporary(const char* path) {
   }
 }
 
+/// Handlers installed before install_signal_cleanup() (e.g. the MPI engine's, which sets a flag
+/// so that the run stops at its next check and reports what was lost).
+struct sigaction g_previous[NSIG];
+
 extern "C" void remove_temporaries_and_die(int sig) {
+  // A handler that was there first stops the run in its own way (the temporaries then go with
+  // the unwinding of their AtomicFiles): hand the signal to it.
+  if (sig > 0 && sig < NSIG && (g_previous[sig].sa_flags & SA_SIGINFO) == 0 && g_previous[sig].sa_handler != SIG_DFL &&
+      g_previous[sig].sa_handler != SIG_IGN && g_previous[sig].sa_handler != nullptr) {
+    g_previous[sig].sa_handler(sig);
+    return;
+  }
   for (auto& slot : g_temporaries) {
     const char* p = slot.load();
     if (p != nullptr) ::unlink(p);  // async-signal-safe
@@ -134,8 +145,8 @@ void install_signal_cleanup() {
   struct sigaction sa {};
   sa.sa_handler = remove_temporaries_and_die;
   sigemptyset(&sa.sa_mask);
-  sa.sa_flags = SA_RESETHAND;
-  for (int sig : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(sig, &sa, nullptr);
+  sa.sa_flags = 0;
+  for (int sig : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(sig, &sa, &g_previous[sig]);
 }
 
 void check_regular_output(const std::string& path, std::string_view what) {
@@ -146,6 +157,14 @@ void check_regular_output(const std::string& path, std::string_view what) {
       !std::filesystem::is_directory(st))
     throw IoError(std::string(what) + " '" + path +
                   "' is not a regular file (a device, pipe or socket); give a file name, or '-' for stdout");
+}
+
+AtomicFile::AtomicFile(Discard) : path_("/dev/null") {
+  // Writes go nowhere and commit() does nothing: for processes that compute but do not write
+  // (MPI worker ranks). No temporary, no checks: the real output belongs to another process.
+  file_ = std::fopen("/dev/null", "wb");
+  if (!file_) throw IoError(std::string("cannot open /dev/null: ") + std::strerror(errno));
+  discard_ = true;
 }
 
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
@@ -264,6 +283,11 @@ bool replace(const std::string& tmp, const std::string& path) {
 void AtomicFile::commit() {
   if (done_) return;
   done_ = true;
+  if (discard_) {
+    std::fclose(file_);
+    file_ = nullptr;
+    return;
+  }
   if (is_stdout()) {
     std::fflush(stdout);
     return;
@@ -286,6 +310,11 @@ void AtomicFile::commit() {
 void AtomicFile::discard() {
   done_ = true;
   if (is_stdout() || !file_) return;
+  if (discard_) {
+    std::fclose(file_);
+    file_ = nullptr;
+    return;
+  }
   std::fclose(file_);
   file_ = nullptr;
   std::remove(tmp_.c_str());

@@ -43,6 +43,9 @@ std::string shell_join(const std::vector<std::string>& args);
 class AtomicFile {
  public:
   explicit AtomicFile(std::string path);
+  /// A file that discards what is written (MPI worker ranks compute, rank 0 writes).
+  struct Discard {};
+  explicit AtomicFile(Discard);
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
@@ -67,6 +70,7 @@ class AtomicFile {
   std::FILE* file_ = nullptr;
   std::unique_ptr<char[]> buffer_;  ///< stdio buffer of the temporary (glibc ignores a size without one)
   bool done_ = false;
+  bool discard_ = false;         ///< AtomicFile(Discard): writes go to /dev/null, commit does nothing
   bool digest_ = false;          ///< counting rows and hashing (start_digest)
   bool line_has_text_ = false;   ///< the current line has a character other than '\n'
   long long digest_rows_ = 0;
