@@ -111,3 +111,9 @@ if(TAPDYN_WITH_MPI)
   set_tests_properties(tools.mpi PROPERTIES LABELS tools SKIP_REGULAR_EXPRESSION "SKIPPED:" TIMEOUT 300
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endif()
+
+tapdyn_add_tests(usersys
+  SOURCES usersys/usersys_test.cpp
+  LIBS tapdyn::usersys tapdyn::analysis tapdyn::maps tapdyn::flows GSL::gsl)
+target_compile_definitions(tapdyn_usersys_tests PRIVATE TAPDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TAPDYN_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")

@@ -613,7 +613,7 @@ Draft read_ode(std::string_view text, std::string_view file) {
     }
     static const std::set<std::string> unsupported{
         "table", "markov", "wiener", "global", "bdry", "b", "volterra", "set", "special", "export", "include",
-        "solv", "only", "bndry", "option", "options", "o", "x"};
+        "solv", "only", "bndry", "option", "options", "o"};
     if (keyword_form || unsupported.count(word)) {
       throw InvalidArgument(at(file, {lineno, col}) + "'" + std::string(trim(body)) + "': '" + word +
                             "' is not supported (" + supported + ")");

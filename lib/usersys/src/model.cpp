@@ -230,9 +230,11 @@ void load_compiled(Model::Impl& m, const BuildOptions& o) {
   if (ident.empty()) {
     why = "no compiler '" + cxx + "' in PATH";
   } else {
-    const std::string source0 = generate_source(m.spec, m.deriv, "KEY");
-    const std::string key = fnv1a_hex(source0 + "\n" + ident + "\n" + generated_code_flags + "\n" +
-                                      std::to_string(generator_version));
+    // Key: the file's bytes, its format, the generator version, the compiler and the flags.
+    // (Not the generated text: GiNaC's term order depends on symbol serials, so the text of a
+    // derivative may differ between processes while being the same expression.)
+    const std::string key = fnv1a_hex(m.spec.content_hash + "\n" + m.spec.format + "\n" + ident + "\n" +
+                                      generated_code_flags + "\n" + std::to_string(generator_version));
     m.info.key = key;
     const std::string source = generate_source(m.spec, m.deriv, key);
     const std::filesystem::path dir = (o.cache_dir.empty() ? default_cache_dir() : o.cache_dir) / "usersys";
