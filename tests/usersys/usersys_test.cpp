@@ -398,8 +398,13 @@ init y
 
   CHECK(parse_message("x'=x\nmarkov z 2\n", "ode") ==
         "test.ode:2:1: 'markov z 2': 'markov' is not supported (supported: par/p, init/i, x'=, dx/dt=, x(t+1)=, x(0)=, "
-        "aux, !name=, number, name=expr, @ options (ignored), # comments, done)");
-  CHECK(parse_message("f(u)=u^2\nx'=f(x)\n", "ode").starts_with("test.ode:1:1: 'f(u)=u^2': user-defined functions"));
+        "aux, !name=, number, name=expr, f(u,v)=expr, @ options (ignored), # comments, done)");
+  // One-line functions are expanded at their calls; unknown ones are refused.
+  const SystemSpec fn = parse_system_text("f(u,v)=u^2-v\nx'=f(x,1)+f(2,x)\n", "f.ode", "ode");
+  CHECK(to_text(fn.equations[0]) == "(((x^2) - 1) + ((2^2) - x))");
+  CHECK(to_text(parse_system_text("x'=if(x<1)then(x)else(-x)\n", "i.ode", "ode").equations[0]) ==
+        "if((x < 1), x, (-x))");
+  CHECK(parse_message("x'=g(x)\n", "ode").starts_with("test.ode:1:4: unknown function 'g'; known: sin"));
   CHECK(parse_message("x'=x+q\n", "ode") == "test.ode:1:6: unknown symbol 'q'; known: x, t, pi");
   CHECK(parse_message("p a=b\nx'=a*x\n", "ode").starts_with("test.ode:1:3: 'a=b': expected a number"));
   CHECK(parse_message("x'=x*(1\n", "ode") == "test.ode:1:8: expected ')', found end of line");
@@ -412,7 +417,7 @@ TEST_CASE("XPPAUT's own example files", "[unit]") {
     return;
   }
   // Read as they are (del_log.ode: @ meth=discrete makes it a map).
-  for (const char* f : {"lo.ode", "lorenz.ode", "rossler.ode", "del_log.ode", "torus.ode", "fhn.ode"}) {
+  for (const char* f : {"lo.ode", "lorenz.ode", "rossler.ode", "del_log.ode", "torus.ode", "fhn.ode", "ml1.ode"}) {
     CAPTURE(f);
     if (!std::filesystem::exists(dir / f)) continue;
     const SystemSpec s = load_system_file(dir / f);
@@ -423,8 +428,11 @@ TEST_CASE("XPPAUT's own example files", "[unit]") {
   CHECK(load_system_file(dir / "del_log.ode").kind == SystemKind::map);
   // Outside the subset: the line and what is not supported.
   const std::string kepler = message_of([&] { (void)load_system_file(dir / "kepler.ode"); });
-  CHECK(kepler.find("kepler.ode:9:1: 'markov z 2': 'markov' is not supported") != std::string::npos);
-  const std::string ml = message_of([&] { (void)load_system_file(dir / "ml1.ode"); });
-  CHECK(ml.find("ml1.ode:11:1:") != std::string::npos);
-  CHECK(ml.find("user-defined functions") != std::string::npos);
+  CHECK(kepler.find("kepler.ode:8:1: 'markov z 2': 'markov' is not supported") != std::string::npos);
+  const std::string vdp = message_of([&] { (void)load_system_file(dir / "vdp.ode"); });
+  CHECK(vdp.find("vdp.ode:7:1: 'bndry x-x'': 'bndry' is not supported") != std::string::npos);
+  // Morris-Lecar: one-line functions, forward references, v(0)= initial data.
+  const SystemSpec ml = load_system_file(dir / "ml1.ode");
+  REQUIRE(ml.variables.size() == 2);
+  CHECK(ml.variables[0].initial == 0.05);
 }

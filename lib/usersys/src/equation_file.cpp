@@ -52,8 +52,9 @@ bool reserved(std::string_view n) {
 
 /// One line of equations, classified.
 struct EquationLine {
-  enum Kind { aux, next, derivative } kind = aux;
+  enum Kind { aux, next, derivative, function } kind = aux;
   std::string name;
+  std::vector<std::string> formals;  ///< function: argument names
   NodePtr rhs;
   SourcePos pos;
 };
@@ -85,6 +86,22 @@ std::optional<EquationLine> parse_equation(std::string_view line, int lineno, in
   } else if (lhs.ends_with("(t+1)")) {
     r.kind = EquationLine::next;
     r.name = lhs.substr(0, lhs.size() - 5);
+  } else if (const std::size_t open = lhs.find('('); open != std::string::npos && lhs.back() == ')' &&
+             lhs != "" && !lhs.ends_with("(0)")) {
+    // f(u, v) = expr: a one-line function, expanded at its calls.
+    r.kind = EquationLine::function;
+    r.name = lhs.substr(0, open);
+    std::string_view args(lhs);
+    args = args.substr(open + 1, args.size() - open - 2);
+    while (!args.empty()) {
+      const std::size_t c = args.find(',');
+      const std::string formal(args.substr(0, c));
+      if (!is_identifier(formal)) return std::nullopt;
+      r.formals.push_back(formal);
+      if (c == std::string_view::npos) break;
+      args.remove_prefix(c + 1);
+    }
+    if (r.formals.empty()) return std::nullopt;
   } else {
     r.kind = EquationLine::aux;
     r.name = lhs;
@@ -127,6 +144,53 @@ double eval_params(const NodePtr& e, const std::vector<double>& p, const std::ve
   return out;
 }
 
+/// Replaces calls of one-line user functions by their bodies with the arguments substituted
+/// (macro expansion; a function may call earlier or later ones, up to a nesting depth of 32).
+void expand_functions(Draft& d) {
+  std::map<std::string, const EquationLine*> fns;
+  for (const auto& l : d.lines)
+    if (l.kind == EquationLine::function) {
+      if (!fns.emplace(l.name, &l).second)
+        throw InvalidArgument(at(d.spec.file, l.pos) + "function '" + l.name + "' is defined twice");
+    }
+  if (fns.empty()) return;
+  std::function<NodePtr(const NodePtr&, const std::map<std::string, NodePtr>&, int)> expand =
+      [&](const NodePtr& e, const std::map<std::string, NodePtr>& formals, int depth) -> NodePtr {
+    if (depth > 32) throw InvalidArgument(at(d.spec.file, e->pos) + "user functions nested more than 32 deep (recursive?)");
+    if (e->op == Op::ident && e->args.empty()) {
+      if (auto it = formals.find(e->name); it != formals.end()) return it->second;
+      return e;
+    }
+    std::vector<NodePtr> args;
+    for (const auto& a : e->args) args.push_back(expand(a, formals, depth));
+    if (e->op == Op::ident) {
+      auto it = fns.find(e->name);
+      if (it == fns.end()) {
+        auto n = std::make_shared<Node>(*e);
+        n->args = std::move(args);
+        return n;  // unknown: refused by resolve
+      }
+      const EquationLine& f = *it->second;
+      if (args.size() != f.formals.size())
+        throw InvalidArgument(at(d.spec.file, e->pos) + e->name + " takes " + std::to_string(f.formals.size()) +
+                              " arguments, given " + std::to_string(args.size()));
+      std::map<std::string, NodePtr> bind;
+      for (std::size_t k = 0; k < args.size(); ++k) bind[f.formals[k]] = args[k];
+      return expand(f.rhs, bind, depth + 1);
+    }
+    auto n = std::make_shared<Node>(*e);
+    n->args = std::move(args);
+    return n;
+  };
+  std::vector<EquationLine> kept;
+  for (auto& l : d.lines) {
+    if (l.kind == EquationLine::function) continue;
+    l.rhs = expand(l.rhs, {}, 0);
+    kept.push_back(std::move(l));
+  }
+  d.lines = std::move(kept);
+}
+
 void finish(Draft& d) {
   SystemSpec& s = d.spec;
   const std::string& file = s.file;
@@ -136,6 +200,7 @@ void finish(Draft& d) {
     if (reserved(n)) throw InvalidArgument(at(file, p) + what + " name '" + n + "' is reserved (t, pi and function names)");
     if (!names.insert(n).second) throw InvalidArgument(at(file, p) + "'" + n + "' is defined twice");
   };
+  expand_functions(d);
   if (d.variables_from_equations) {
     for (const auto& l : d.lines) {
       if (l.kind == EquationLine::aux) continue;
@@ -519,8 +584,8 @@ Draft read_ode(std::string_view text, std::string_view file) {
   std::string_view rest = text;
   int lineno = 0;
   const std::string supported =
-      "supported: par/p, init/i, x'=, dx/dt=, x(t+1)=, x(0)=, aux, !name=, number, name=expr, @ options (ignored), "
-      "# comments, done";
+      "supported: par/p, init/i, x'=, dx/dt=, x(t+1)=, x(0)=, aux, !name=, number, name=expr, f(u,v)=expr, "
+      "@ options (ignored), # comments, done";
   while (!rest.empty()) {
     ++lineno;
     const std::size_t nl = rest.find('\n');
@@ -632,9 +697,6 @@ Draft read_ode(std::string_view text, std::string_view file) {
         }
         continue;
       }
-      if (eqpos != std::string_view::npos && lhs.find('(') != std::string::npos && !lhs.ends_with("(t+1)"))
-        throw InvalidArgument(at(file, {lineno, col}) + "'" + std::string(trim(body)) +
-                              "': user-defined functions, delays and arrays are not supported (" + supported + ")");
       if (eqpos != std::string_view::npos && lhs.find('[') != std::string::npos)
         throw InvalidArgument(at(file, {lineno, col}) + "'" + std::string(trim(body)) + "': arrays x[1..n] are not supported");
       if (eqpos != std::string_view::npos && lhs.size() > 0 && std::isdigit(static_cast<unsigned char>(lhs[0])))

@@ -210,14 +210,31 @@ class Parser {
         } else {
           ++i_;
         }
+        if (name == "if" && args.size() == 1 && accept("then")) {
+          // XPPAUT's if(c)then(a)else(b).
+          if (!accept("(")) fail("expected '(' after then");
+          args.push_back(parse_or());
+          if (!accept(")")) fail("expected ')'");
+          if (!accept("else")) fail("expected else(...) after if(...)then(...)");
+          if (!accept("(")) fail("expected '(' after else");
+          args.push_back(parse_or());
+          if (!accept(")")) fail("expected ')'");
+        }
         if (name == "pow") {
           if (args.size() != 2) throw_at(p, "pow takes 2 arguments, given " + std::to_string(args.size()));
           return node(Op::pow, std::move(args), p);
         }
         const FunctionEntry* f = find_function(name);
-        if (f == nullptr)
-          throw_at(p, "unknown function '" + name + "'; known: " + known_functions() +
-                          " (user-defined functions are not supported)");
+        if (f == nullptr) {
+          // A call of a user-defined function (expanded by the reader) or an unknown one
+          // (refused by resolve).
+          auto n = std::make_shared<Node>();
+          n->op = Op::ident;
+          n->name = std::move(name);
+          n->pos = p;
+          n->args = std::move(args);
+          return n;
+        }
         if (static_cast<int>(args.size()) != f->arity)
           throw_at(p, name + " takes " + std::to_string(f->arity) + " argument" + (f->arity == 1 ? "" : "s") +
                           ", given " + std::to_string(args.size()));
@@ -321,6 +338,7 @@ NodePtr resolve(const NodePtr& e, const SymbolTable& s, std::string_view file) {
     auto n = std::make_shared<Node>(*e);
     const std::string where = std::string(file) + ":" + std::to_string(e->pos.line) + ":" +
                               std::to_string(e->pos.column) + ": ";
+    if (!e->args.empty()) throw InvalidArgument(where + "unknown function '" + e->name + "'; known: " + known_functions());
     if (int i = index_of(s.variables, e->name); i >= 0) {
       n->op = Op::variable;
       n->index = i;
