@@ -15,6 +15,7 @@ packages=(
   catch2             # Catch2 2.13 (v2) test framework
   libcli11-dev       # CLI11: command line
   libtomlplusplus-dev # toml++: case files
+  libginac-dev        # GiNaC: symbolic Jacobians of user equation files (lib/usersys)
   gnuplot-nox        # --plot pictures (pngcairo terminal)
   libbenchmark-dev   # Google Benchmark (benchmarks only)
   auto-07p gfortran  # AUTO-07p continuation peer check (it compiles Fortran equation files)
