@@ -395,13 +395,36 @@ long long Model::piece(const double* x, const double* p, double t) const {
   return static_cast<long long>(h >> 1);
 }
 void Model::domains(const double* p, double* periods, double* offsets) const {
-  std::vector<double> v(impl_->domain_prog.outputs.size());
-  interpret(impl_->domain_prog, nullptr, p, 0.0, v.data());
+  // Outputs 2i, 2i+1: period and offset of variable i; last: the forcing period.
   for (int i = 0; i < dimension(); ++i) {
-    periods[i] = v[static_cast<std::size_t>(2 * i)];
-    offsets[i] = v[static_cast<std::size_t>(2 * i + 1)];
+    const auto& per = impl_->domain_prog.outputs[static_cast<std::size_t>(2 * i)];
+    const auto& off = impl_->domain_prog.outputs[static_cast<std::size_t>(2 * i + 1)];
+    Program one;
+    one.max_depth = impl_->domain_prog.max_depth;
+    double v = 0.0;
+    // Single-instruction programs (a number or a parameter) are the common case: no interpreter.
+    const auto eval = [&](const std::vector<Program::Instr>& code) {
+      if (code.size() == 1 && code[0].op == Op::number) return code[0].value;
+      if (code.size() == 1 && code[0].op == Op::parameter) return p[code[0].index];
+      one.outputs.assign(1, code);
+      run(one, nullptr, p, 0.0, nullptr, &v);
+      return v;
+    };
+    periods[i] = eval(per);
+    offsets[i] = eval(off);
   }
 }
+bool Model::domains_depend_on_parameters() const {
+  for (const auto& v : impl_->spec.variables) {
+    bool dep = false;
+    for (const auto& e : {v.period, v.offset})
+      if (e) for_each_node(e, [&](const Node& n) { dep = dep || n.op == Op::parameter; });
+    if (dep) return true;
+  }
+  return false;
+}
+RuntimeSystem::Kernel Model::f_kernel() const { return impl_->f; }
+RuntimeSystem::Kernel Model::jacobian_kernel() const { return impl_->jx; }
 double Model::forcing_period(const double* p) const {
   std::vector<double> v(impl_->domain_prog.outputs.size());
   interpret(impl_->domain_prog, nullptr, p, 0.0, v.data());

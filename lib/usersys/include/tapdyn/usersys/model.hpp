@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "tapdyn/core/runtime_system.hpp"
 #include "tapdyn/usersys/derivatives.hpp"
 #include "tapdyn/usersys/equation_file.hpp"
 
@@ -63,35 +64,38 @@ std::shared_ptr<const Model> make_model(SystemSpec spec, const BuildOptions& = {
 
 /// An immutable, thread-safe loaded system. Raw-array evaluation: x has dimension() values,
 /// p has parameter_count() values; matrices are row-major.
-class Model {
+class Model final : public RuntimeSystem {
  public:
   struct Impl;
   explicit Model(std::unique_ptr<Impl> impl);
-  ~Model();
+  ~Model() override;
   Model(const Model&) = delete;
   Model& operator=(const Model&) = delete;
 
   const SystemSpec& spec() const;
   const Derivatives& derivatives() const;
   const BuildInfo& build() const;
-  int dimension() const;
-  int parameter_count() const;
+  int dimension() const override;
+  int parameter_count() const override;
 
   /// f(x): the image (map) or the derivative (flow), before circle reduction.
-  void f(const double* x, const double* p, double t, double* out) const;
+  void f(const double* x, const double* p, double t, double* out) const override;
   /// ∂f/∂x, n×n row-major.
-  void jacobian(const double* x, const double* p, double t, double* out) const;
+  void jacobian(const double* x, const double* p, double t, double* out) const override;
   /// ∂f/∂p, n×m row-major.
   void parameter_jacobian(const double* x, const double* p, double t, double* out) const;
   /// ∂f/∂t, n values (zeros for autonomous systems).
   void time_derivative(const double* x, const double* p, double t, double* out) const;
   /// Label of the smooth piece at x: a hash of every comparison and floor/mod/abs branch
   /// evaluated at x (0 if the system is smooth); a change along a branch is a border collision.
-  long long piece(const double* x, const double* p, double t) const;
+  long long piece(const double* x, const double* p, double t) const override;
   /// Periods and offsets of the circle variables at p (period 0 for an unwrapped variable).
-  void domains(const double* p, double* periods, double* offsets) const;
+  void domains(const double* p, double* periods, double* offsets) const override;
   /// Forcing period at p (NaN if autonomous).
-  double forcing_period(const double* p) const;
+  double forcing_period(const double* p) const override;
+  bool domains_depend_on_parameters() const override;
+  Kernel f_kernel() const override;
+  Kernel jacobian_kernel() const override;
 
  private:
   std::unique_ptr<Impl> impl_;
