@@ -10,5 +10,5 @@ add_library(tapdyn_usersys
   src/user_system.cpp)
 add_library(tapdyn::usersys ALIAS tapdyn_usersys)
 target_include_directories(tapdyn_usersys PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(tapdyn_usersys PUBLIC tapdyn::core tapdyn::maps
+target_link_libraries(tapdyn_usersys PUBLIC tapdyn::core
   PRIVATE PkgConfig::GINAC tomlplusplus::tomlplusplus ${CMAKE_DL_LIBS} tapdyn::warnings)

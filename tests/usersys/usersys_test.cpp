@@ -367,7 +367,7 @@ z'=x*y-beta*z
 done
 )";
   const SystemSpec s = parse_system_text(lorenz, "lorenz.ode", "ode");
-  CHECK(s.kind == SystemKind::flow);
+  CHECK(s.kind == usersys::SystemKind::flow);
   REQUIRE(s.variables.size() == 3);
   CHECK(s.variables[2].name == "z");
   CHECK(s.variables[0].initial == 1.0);
@@ -391,7 +391,7 @@ p a=1.4 b=0.15
 x(0)=0.1
 init y
 )", "m.ode", "ode");
-  CHECK(m.kind == SystemKind::map);
+  CHECK(m.kind == usersys::SystemKind::map);
   CHECK(m.variables[0].initial == 0.1);
   CHECK(m.variables[1].initial == 0.0);
   CHECK(m.aux_names.size() == 3);
@@ -425,7 +425,7 @@ TEST_CASE("XPPAUT's own example files", "[unit]") {
     const auto model = make_model(s, options(Backend::interpreted));
     CHECK(model->dimension() == static_cast<int>(s.variables.size()));
   }
-  CHECK(load_system_file(dir / "del_log.ode").kind == SystemKind::map);
+  CHECK(load_system_file(dir / "del_log.ode").kind == usersys::SystemKind::map);
   // Outside the subset: the line and what is not supported.
   const std::string kepler = message_of([&] { (void)load_system_file(dir / "kepler.ode"); });
   CHECK(kepler.find("kepler.ode:8:1: 'markov z 2': 'markov' is not supported") != std::string::npos);

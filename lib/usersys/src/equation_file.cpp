@@ -325,7 +325,7 @@ SourcePos pos_of(const toml::node& n) {
 }
 
 /// "(0, 1]", "[0, inf)": the notation of ParameterInfo::interval().
-void parse_interval(std::string_view text, maps::ParameterInfo& p, SourcePos pos, std::string_view file) {
+void parse_interval(std::string_view text, ParameterInfo& p, SourcePos pos, std::string_view file) {
   const std::string_view t = trim(text);
   const std::size_t comma = t.find(',');
   if (t.size() < 5 || (t.front() != '(' && t.front() != '[') || (t.back() != ')' && t.back() != ']') ||
@@ -447,7 +447,7 @@ Draft read_toml(std::string_view text, std::string_view file) {
       const toml::table* pt = e.as_table();
       if (pt == nullptr) throw InvalidArgument(at(file, pos_of(e)) + "parameter: expected a table");
       check_keys(*pt, "parameter", file);
-      maps::ParameterInfo p;
+      ParameterInfo p;
       const SourcePos ppos = pos_of(e);
       p.name = required_string(*pt, "name", file, ppos);
       const toml::node* dv = pt->get("default");
@@ -645,7 +645,7 @@ Draft read_ode(std::string_view text, std::string_view file) {
           l.pos = {lineno, c};
           d.lines.push_back(std::move(l));
         } else {
-          maps::ParameterInfo p;
+          ParameterInfo p;
           p.name = n;
           p.default_value = value;
           p.units = "unspecified";

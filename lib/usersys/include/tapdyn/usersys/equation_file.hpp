@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "tapdyn/maps/catalogue.hpp"
+#include "tapdyn/core/system.hpp"
 #include "tapdyn/usersys/expression.hpp"
 
 namespace tapdyn::usersys {
@@ -38,7 +38,7 @@ struct SystemSpec {
   std::string file;         ///< the file it was read from (for messages and provenance)
   std::string format;       ///< "toml" or "ode"
   std::vector<VariableSpec> variables;
-  std::vector<maps::ParameterInfo> parameters;
+  std::vector<ParameterInfo> parameters;
   std::vector<std::string> aux_names;  ///< intermediates, in evaluation (dependency) order
   std::vector<NodePtr> aux;            ///< their expressions (may use earlier aux)
   std::vector<NodePtr> equations;      ///< per variable: the image (map) or derivative (flow)
