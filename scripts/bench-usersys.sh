@@ -21,6 +21,10 @@ if [ -z "$exe" ]; then
   done
 fi
 [ -x "$exe" ] || { echo "bench-usersys: no tapdyn binary (build the release preset)" >&2; exit 2; }
+# The --system-file flag is not integrated into the CLI yet (docs/user-systems.md); until it is,
+# scripts/bench/usersys_bench.cpp measures the same loops in-process.
+"$exe" orbit --help 2>/dev/null | grep -q -- --system-file ||
+  { echo "bench-usersys: this tapdyn has no --system-file (use build/bench/scripts/bench/usersys_bench)" >&2; exit 2; }
 [ "${BASH_VERSINFO[0]}" -ge 5 ] || { echo "bench-usersys: needs bash >= 5 (EPOCHREALTIME)" >&2; exit 2; }
 repeat="${BENCH_REPEAT:-5}"
 crossings="${BENCH_CROSSINGS:-20000}"

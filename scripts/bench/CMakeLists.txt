@@ -22,3 +22,7 @@ target_link_libraries(hamiltonian_bench PRIVATE tapdyn::hamiltonian OpenMP::Open
 # lib/flows directly; peers in scripts/peers (scipy_lorenz.py, xppaut-lorenz.sh); scripts/bench-flows.sh.
 add_executable(flows_bench flows_bench.cpp)
 target_link_libraries(flows_bench PRIVATE tapdyn::flows tapdyn::warnings)
+
+# User systems (issue 17): built-in against compiled and interpreted equation files.
+add_executable(usersys_bench usersys_bench.cpp)
+target_link_libraries(usersys_bench PRIVATE tapdyn::usersys tapdyn::analysis tapdyn::maps tapdyn::flows tapdyn::warnings)

@@ -379,6 +379,15 @@ done
   flows::Lorenz{}(x, fb, 0.0);
   u(x, fu, 0.0);
   CHECK(fb == fu);
+  // Its z = 27 crossings are the built-in's (same right-hand side bit for bit).
+  const flows::PoincareMap pb(flows::Lorenz{}, Eigen::Vector3d(0, 0, 1), 27.0);
+  const flows::PoincareMap pu(u, Eigen::Vector3d(0, 0, 1), 27.0);
+  Eigen::Vector3d cb(1, 1, 27), cu = cb;
+  for (int k = 0; k < 20; ++k) {
+    cb = pb(cb);
+    cu = pu(cu);
+  }
+  CHECK(cb == cu);
 
   // Maps, aux, derived constants, numbers, x(0)=, forward references.
   const SystemSpec m = parse_system_text(R"(# a map
