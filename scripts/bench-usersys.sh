@@ -21,8 +21,7 @@ if [ -z "$exe" ]; then
   done
 fi
 [ -x "$exe" ] || { echo "bench-usersys: no tapdyn binary (build the release preset)" >&2; exit 2; }
-# The --system-file flag is not integrated into the CLI yet (docs/user-systems.md); until it is,
-# scripts/bench/usersys_bench.cpp measures the same loops in-process.
+# An older tapdyn has no --system-file (scripts/bench/usersys_bench.cpp measures the loops in-process).
 "$exe" orbit --help 2>/dev/null | grep -q -- --system-file ||
   { echo "bench-usersys: this tapdyn has no --system-file (use build/bench/scripts/bench/usersys_bench)" >&2; exit 2; }
 [ "${BASH_VERSINFO[0]}" -ge 5 ] || { echo "bench-usersys: needs bash >= 5 (EPOCHREALTIME)" >&2; exit 2; }
@@ -62,10 +61,10 @@ sweep=(sweep --param "a=1:1.4:$points" --ic 0.1,0.1 --transient 1000 --record 20
 for ((r = 0; r < repeat; r++)); do
   time_one p_builtin "$exe" "${poincare[@]}" --system lorenz
   time_one p_compiled "$exe" "${poincare[@]}" --system-file data/systems/lorenz.toml
-  time_one p_interp "$exe" "${poincare[@]}" --system-file data/systems/lorenz.toml --system-backend interpreted
+  time_one p_interp env TAPDYN_USERSYS_BACKEND=interpreted "$exe" "${poincare[@]}" --system-file data/systems/lorenz.toml
   time_one s_builtin "$exe" "${sweep[@]}" --system henon
   time_one s_compiled "$exe" "${sweep[@]}" --system-file data/systems/henon.toml
-  time_one s_interp "$exe" "${sweep[@]}" --system-file data/systems/henon.toml --system-backend interpreted
+  time_one s_interp env TAPDYN_USERSYS_BACKEND=interpreted "$exe" "${sweep[@]}" --system-file data/systems/henon.toml
 done
 echo "# run                          median_s  min_s   ratio_to_builtin(median)"
 for g in p s; do

@@ -16,7 +16,8 @@ add_executable(tapdyn
   invariants.cpp
   poincare.cpp
   dimension.cpp
-  bihamiltonian.cpp)
-target_link_libraries(tapdyn PRIVATE tapdyn::app tapdyn::dem tapdyn::bsr tapdyn::hamiltonian tapdyn::bihamiltonian tapdyn::flows GSL::gsl tapdyn::warnings)
+  bihamiltonian.cpp
+  system_file.cpp)
+target_link_libraries(tapdyn PRIVATE tapdyn::app tapdyn::dem tapdyn::bsr tapdyn::hamiltonian tapdyn::bihamiltonian tapdyn::flows tapdyn::usersys GSL::gsl tapdyn::warnings)
 tapdyn_precompile(tapdyn)
 install(TARGETS tapdyn RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

@@ -37,9 +37,7 @@ cli::Subcommand add_dimension(CLI::App& app) {
       "Writes C(r): columns r (state units), C (fraction of pairs closer than r), pairs, fitted (1 inside the\n"
       "fitted window). Prints D2 +- standard error and the fit range. Radii are fractions of the bounding-box\n"
       "diagonal. Exit 1 if no window has enough pairs or the orbit fails.");
-  sub->add_option("--system", f->sys.system, "map or flow generating the points (see 'tapdyn systems')");
-  sub->add_option("--set", f->sys.sets, "NAME=VALUE: set a parameter (repeatable)")->type_name("NAME=VALUE");
-  sub->add_option("--ic", f->sys.ics, "initial condition X,Y,... (default: the system's)")->type_name("X,Y");
+  cli::add_system_flags(*sub, f->sys, /*required=*/false);  // --system, --system-file, --set, --ic
   sub->add_option("--input", f->input, "point file: a tapdyn data file or any whitespace table")->type_name("FILE");
   sub->add_option("--columns", f->columns,
                   "columns of --input, by name from the last '#' line (or 1-based numbers); default: all but t, direction, ic, n")
@@ -52,7 +50,7 @@ cli::Subcommand add_dimension(CLI::App& app) {
   cli::add_output_flags(*sub, f->sys, "C(r) file");
   return {sub, [f]() {
             if (f->input.empty() == f->sys.system.empty())
-              throw InvalidArgument("give exactly one of --input FILE and --system NAME");
+              throw InvalidArgument("give exactly one of --input FILE and --system NAME (or --system-file FILE)");
             analysis::validate(f->opt);
             if (f->points < 2) throw InvalidArgument("--points = " + std::to_string(f->points) + "; must be >= 2");
             if (f->transient < 0) throw InvalidArgument("--transient = " + std::to_string(f->transient) + "; must be >= 0");

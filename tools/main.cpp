@@ -10,6 +10,8 @@
 
 #include "subcommands.hpp"
 #include "tapdyn/app/distributed.hpp"
+#include "system_file.hpp"
+#include "tapdyn/core/runtime_system.hpp"
 #include "tapdyn/core/system.hpp"
 #include "tapdyn/core/version.hpp"
 
@@ -37,6 +39,7 @@ int main(int argc, char** argv) {
   gsl_set_error_handler_off();  // GSL's default handler aborts; library code checks return codes.
   // MPI only when launched by mpirun (docs/scaling.md); otherwise nothing happens here.
   tapdyn::app::distributed::Session mpi(&argc, &argv);
+  tapdyn::set_system_file_loader(tapdyn::tools::load_system_file_for_cli);  // --system-file (lib/usersys)
   CLI::App app{"tapdyn: dynamical analysis of multibody (granular) flows.\n"
                "Reduced maps of a tapped granular column, orbit diagrams and Lyapunov spectra.\n"
                "Exit status: 0 success, 1 numerical failure, 2 usage or input error."};

@@ -57,7 +57,8 @@ std::string system_description(const SystemInfo& e) {
   if (e.kind == SystemKind::map && e.constant_det) out << "  det J is constant: the exponents sum to ln|det J|\n";
   if (e.forced) out << "  periodically forced: period 2 pi/omega; --strobe PHASE samples it once per period\n";
   if (!e.divergence.empty()) out << "  div f = " << e.divergence << " (constant): the full Lyapunov spectrum sums to it\n";
-  if (e.origin != "built-in") out << "  defined in: " << e.origin << "\n";
+  if (e.origin != "built-in")
+    out << "  defined in: " << e.origin << (e.origin_hash.empty() ? "" : " (FNV-1a-64 " + e.origin_hash + ")") << "\n";
   return out.str();
 }
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "tapdyn/core/cli.hpp"
 
+#include "tapdyn/core/runtime_system.hpp"
+
 #include <cstdio>
 #include <iostream>
 #include <new>
@@ -142,8 +144,25 @@ std::vector<std::vector<double>> SystemFlags::initial_conditions() const {
   return out;
 }
 
-void add_system_flags(CLI::App& app, SystemFlags& f) {
-  app.add_option("--system", f.system, "system name (see 'tapdyn systems')")->required();
+void add_system_flags(CLI::App& app, SystemFlags& f, bool required) {
+  // One of --system NAME, --system file:FILE, --system-file FILE. A file is read and
+  // registered (through the loader the program installed, lib/usersys) while the flags are
+  // parsed, so everything after the parse sees it as a catalogue entry by name.
+  auto* group = app.add_option_group("system", "the system: a catalogue name or an equation file");
+  std::string& ref = f.system;
+  group
+      ->add_option_function<std::string>(
+          "--system",
+          [&ref](const std::string& v) { ref = v.starts_with("file:") ? load_system_file(v.substr(5)) : v; },
+          "system name (see 'tapdyn systems'), or file:FILE for an equation file")
+      ->type_name("NAME");
+  group
+      ->add_option_function<std::string>(
+          "--system-file", [&ref](const std::string& v) { ref = load_system_file(v); },
+          "equation file (TOML or XPPAUT .ode) defining a map or flow (docs/user-systems.md)")
+      ->type_name("FILE");
+  if (required) group->require_option(1);
+  else group->require_option(0, 1);
   app.add_option("--set", f.sets, "NAME=VALUE: set a parameter (repeatable)")->type_name("NAME=VALUE");
   app.add_option("--ic", f.ics, "initial condition X,Y,... (repeatable; default: the system's)")
       ->type_name("X,Y");

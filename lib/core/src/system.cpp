@@ -78,6 +78,8 @@ void add_system_line(const SystemInfo& info, Provenance& p) {
   // (their references are in the method lines). Kept so that files stay byte-identical.
   if (info.kind == SystemKind::map) p.add("system", info.name + " (" + info.source + ")");
   else p.add("system", info.name);
+  // A run-time system is reproduced from its file: the path and the hash of its bytes.
+  if (info.origin != "built-in") p.add("system_file", info.origin + " (FNV-1a-64 " + info.origin_hash + ")");
 }
 
 struct SystemRegistry::Impl {

@@ -10,14 +10,28 @@
 
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/number.hpp"
+#include "tapdyn/core/runtime_system.hpp"
 
 namespace tapdyn::flows {
 
 namespace {
 
+template <class F>
+inline constexpr bool is_runtime = false;
+template <int D>
+inline constexpr bool is_runtime<RuntimeFlow<D>> = true;
+// The built-in alternatives come first, then the run-time ones: keep builtin_flow_count in step.
+static_assert(!is_runtime<std::variant_alternative_t<builtin_flow_count - 1, AnyFlow>> &&
+              is_runtime<std::variant_alternative_t<builtin_flow_count, AnyFlow>>);
+
+/// The run-time flow called `name`, or nullptr.
+const SystemInfo* runtime_flow(std::string_view name) {
+  const SystemInfo* e = SystemRegistry::instance().lookup(name);
+  return e != nullptr && e->kind == SystemKind::flow && runtime_system(*e) != nullptr ? e : nullptr;
+}
 
 const std::vector<const SystemInfo*>& storage() {
-  static const std::vector<const SystemInfo*> e = register_alternatives<AnyFlow>();
+  static const std::vector<const SystemInfo*> e = register_alternatives<AnyFlow, builtin_flow_count>();
   return e;
 }
 
@@ -26,7 +40,7 @@ const std::vector<const SystemInfo*>& storage() {
 
 template <std::size_t I = 0>
 AnyFlow default_by_index(std::size_t i) {
-  if constexpr (I < std::variant_size_v<AnyFlow>) {
+  if constexpr (I < builtin_flow_count) {
     if (i == I) return AnyFlow(std::in_place_index<I>);
     return default_by_index<I + 1>(i);
   } else {
@@ -53,7 +67,7 @@ std::span<const SystemInfo* const> flow_catalogue() { return storage(); }
 bool is_flow(std::string_view name) {
   for (const SystemInfo* e : storage())
     if (e->name == name) return true;
-  return false;
+  return runtime_flow(name) != nullptr;
 }
 
 const SystemInfo& find_flow(std::string_view name) {
@@ -62,18 +76,36 @@ const SystemInfo& find_flow(std::string_view name) {
     if (e->name == name) return *e;
     names.push_back(e->name);
   }
+  if (const SystemInfo* e = runtime_flow(name)) return *e;
   const std::string near = nearest_name(name, names);
   throw InvalidArgument("unknown flow '" + std::string(name) + "'" +
                         (near.empty() ? "" : " (did you mean '" + near + "'?)") + "; known: " + known_names());
 }
 
-const SystemInfo& info(const AnyFlow& f) { return *storage()[f.index()]; }
+const SystemInfo& info(const AnyFlow& f) {
+  return std::visit([&](const auto& ff) -> const SystemInfo& {
+    if constexpr (is_runtime<std::decay_t<decltype(ff)>>) return ff.info();
+    else return *storage()[f.index()];
+  }, f);
+}
 
 AnyFlow make_flow(std::string_view name, std::span<const Assignment> sets) {
   const SystemInfo& entry = find_flow(name);
-  std::size_t index = 0;
-  while (storage()[index] != &entry) ++index;
-  AnyFlow f = default_by_index(index);
+  AnyFlow f;
+  if (const auto sys = runtime_system(entry)) {
+    switch (sys->dimension()) {
+      case 2: f = RuntimeFlow<2>(sys, &entry); break;
+      case 3: f = RuntimeFlow<3>(sys, &entry); break;
+      case 4: f = RuntimeFlow<4>(sys, &entry); break;
+      default:
+        throw InvalidArgument("system " + entry.name + " (" + entry.origin + ") has " + std::to_string(sys->dimension()) +
+                              " variables; the command-line tools take run-time flows of 2 to 4 variables");
+    }
+  } else {
+    std::size_t index = 0;
+    while (storage()[index] != &entry) ++index;
+    f = default_by_index(index);
+  }
   for (const auto& a : sets) {
     const ParameterInfo* p = entry.find_parameter(a.name);
     if (p == nullptr)
@@ -108,7 +140,12 @@ int dimension(const AnyFlow& f) {
 double forcing_period(const AnyFlow& f) {
   return std::visit([](const auto& ff) -> double {
     if constexpr (periodically_forced<std::decay_t<decltype(ff)>>) {
-      return ff.period();
+      using F = std::decay_t<decltype(ff)>;
+      const double period = ff.period();  // run-time flows: NaN if autonomous
+      if constexpr (is_runtime<F>)
+        if (!std::isfinite(period))
+          throw InvalidArgument("--strobe needs a periodically forced flow; " + ff.info().name + " is autonomous; use --plane");
+      return period;
     } else {
       throw InvalidArgument("--strobe needs a periodically forced flow (duffing, pendulum); use --plane");
     }

@@ -5,6 +5,7 @@
 #include <concepts>
 
 #include "tapdyn/core/error.hpp"
+#include "tapdyn/core/runtime_system.hpp"
 
 namespace tapdyn::maps {
 
@@ -13,11 +14,19 @@ namespace {
 /// A map with alternative physical parameters (com-map): `Physical`, `visit_physical`,
 /// `from_physical`.
 template <class M>
+inline constexpr bool is_runtime = false;
+template <int D>
+inline constexpr bool is_runtime<RuntimeMap<D>> = true;
+// The built-in alternatives come first, then the run-time ones: keep builtin_map_count in step.
+static_assert(!is_runtime<std::variant_alternative_t<builtin_map_count - 1, AnyMap>> &&
+              is_runtime<std::variant_alternative_t<builtin_map_count, AnyMap>>);
+
+template <class M>
 concept has_physical = requires(typename M::Physical p) { M::from_physical(p); };
 
 
 const std::vector<const SystemInfo*>& entries() {
-  static const std::vector<const SystemInfo*> e = register_alternatives<AnyMap>();
+  static const std::vector<const SystemInfo*> e = register_alternatives<AnyMap, builtin_map_count>();
   return e;
 }
 
@@ -27,7 +36,7 @@ const std::vector<const SystemInfo*>& entries() {
 
 template <std::size_t I = 0>
 AnyMap default_by_index(std::size_t i) {
-  if constexpr (I < std::variant_size_v<AnyMap>) {
+  if constexpr (I < builtin_map_count) {
     if (i == I) return AnyMap(std::in_place_index<I>);
     return default_by_index<I + 1>(i);
   } else {
@@ -58,7 +67,9 @@ const SystemInfo& find_map(std::string_view name) {
     if (e->name == name) return *e;
     names.push_back(e->name);
   }
-  if (const SystemInfo* other = SystemRegistry::instance().lookup(name))
+  const SystemInfo* other = SystemRegistry::instance().lookup(name);
+  if (other != nullptr && other->kind == SystemKind::map && runtime_system(*other) != nullptr) return *other;
+  if (other != nullptr)
     throw InvalidArgument("system '" + std::string(name) + "' is a " + std::string(to_string(other->kind)) +
                           ", not a map; maps: " + known_names());
   const std::string near = nearest_name(name, names);
@@ -66,15 +77,33 @@ const SystemInfo& find_map(std::string_view name) {
                         (near.empty() ? "" : " (did you mean '" + near + "'?)") + "; known: " + known_names());
 }
 
-const SystemInfo& info(const AnyMap& m) { return *entries()[m.index()]; }
+const SystemInfo& info(const AnyMap& m) {
+  return std::visit([&](const auto& mm) -> const SystemInfo& {
+    if constexpr (is_runtime<std::decay_t<decltype(mm)>>) return mm.info();
+    else return *entries()[m.index()];
+  }, m);
+}
 
 bool has_parameter(const SystemInfo& entry, std::string_view name) { return entry.find_parameter(name) != nullptr; }
 
 AnyMap make_map(std::string_view name, std::span<const Assignment> sets) {
   const SystemInfo& entry = find_map(name);
-  std::size_t index = 0;
-  while (entries()[index] != &entry) ++index;
-  AnyMap m = default_by_index(index);
+  AnyMap m;
+  if (const auto sys = runtime_system(entry)) {
+    switch (sys->dimension()) {
+      case 1: m = RuntimeMap<1>(sys, &entry); break;
+      case 2: m = RuntimeMap<2>(sys, &entry); break;
+      case 3: m = RuntimeMap<3>(sys, &entry); break;
+      default:
+        throw InvalidArgument("system " + entry.name + " (" + entry.origin + ") has " + std::to_string(sys->dimension()) +
+                              " variables; the command-line tools take run-time maps of 1 to " +
+                              std::to_string(max_runtime_map_dimension) + " variables");
+    }
+  } else {
+    std::size_t index = 0;
+    while (entries()[index] != &entry) ++index;
+    m = default_by_index(index);
+  }
   bool any_own = false, any_physical = false;
   std::string own_name, physical_name;
   for (const auto& a : sets) {

@@ -72,8 +72,11 @@ struct SystemFlags {
   std::vector<std::vector<double>> initial_conditions() const;
 };
 
-/// Adds --system (required), --set, --ic to `app`.
-void add_system_flags(CLI::App& app, SystemFlags& f);
+/// Adds --system NAME | --system file:FILE | --system-file FILE (exactly one if `required`,
+/// else at most one), --set, --ic to `app`. A file is read and registered in SystemRegistry
+/// through the installed loader (tapdyn::load_system_file) while parsing; `f.system` then
+/// holds the registered name.
+void add_system_flags(CLI::App& app, SystemFlags& f, bool required = true);
 /// Adds -o/--output and --plot.
 void add_output_flags(CLI::App& app, SystemFlags& f, const std::string& what);
 /// Adds --threads.

@@ -89,6 +89,7 @@ struct SystemInfo {
   bool forced = false;                    ///< flows: periodically forced (period 2π/ω)
   std::string divergence{};               ///< flows: div f if constant ("" otherwise)
   std::string origin = "built-in";        ///< "built-in", or the file a run-time system came from
+  std::string origin_hash;                ///< run-time systems: hash of the file's bytes (FNV-1a-64, hex)
 
   /// The own or physical parameter called `name`, or nullptr.
   const ParameterInfo* find_parameter(std::string_view name) const;
@@ -133,13 +134,15 @@ class SystemRegistry {
 
 /// Registers `describe()` of every alternative of the std::variant `Variant` (a module's
 /// built-in systems, e.g. maps::AnyMap), in order; returns the stored entries in that order.
-template <class Variant>
+/// Only the first `N` when given (the later alternatives hold run-time systems, registered
+/// with their files: core/runtime_system.hpp).
+template <class Variant, std::size_t N = std::variant_size_v<Variant>>
 std::vector<const SystemInfo*> register_alternatives() {
   return []<std::size_t... I>(std::index_sequence<I...>) {
     std::vector<const SystemInfo*> out;
     (out.push_back(&SystemRegistry::instance().add(std::variant_alternative_t<I, Variant>::describe())), ...);
     return out;
-  }(std::make_index_sequence<std::variant_size_v<Variant>>{});
+  }(std::make_index_sequence<N>{});
 }
 
 /// The name in `known` nearest to `word` by edit distance when it is close (at most a third

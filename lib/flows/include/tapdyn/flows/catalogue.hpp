@@ -16,6 +16,7 @@
 #include "tapdyn/core/table.hpp"
 #include "tapdyn/flows/lyapunov.hpp"
 #include "tapdyn/flows/poincare.hpp"
+#include "tapdyn/flows/runtime_flow.hpp"
 #include "tapdyn/flows/systems.hpp"
 #include "tapdyn/core/system.hpp"
 
@@ -23,7 +24,11 @@ namespace tapdyn::flows {
 
 /// Every built-in flow, in catalogue order: the one registration of a flow (its entry is
 /// the type's `describe()`, registered in the SystemRegistry as SystemKind::flow).
-using AnyFlow = std::variant<Lorenz, Rossler, Duffing, Pendulum, HenonHeiles>;
+/// Then the flows defined at run time (equation files, RuntimeFlow<D>) of dimension 2 to 4.
+using AnyFlow = std::variant<Lorenz, Rossler, Duffing, Pendulum, HenonHeiles,
+                             RuntimeFlow<2>, RuntimeFlow<3>, RuntimeFlow<4>>;
+/// Number of built-in alternatives (the first ones of AnyFlow).
+inline constexpr std::size_t builtin_flow_count = 5;
 
 /// All entries, in the order of AnyFlow's alternatives.
 std::span<const SystemInfo* const> flow_catalogue();

@@ -19,16 +19,23 @@
 #include "tapdyn/maps/ikeda.hpp"
 #include "tapdyn/maps/logistic.hpp"
 #include "tapdyn/maps/lozi.hpp"
+#include "tapdyn/maps/runtime_map.hpp"
 #include "tapdyn/maps/standard.hpp"
 #include "tapdyn/maps/tapped_ball.hpp"
 #include "tapdyn/maps/tapped_ball.hpp"
 
 namespace tapdyn::maps {
 
-/// Every built-in map, in catalogue order: the one registration of a map.
+/// Every built-in map, in catalogue order: the one registration of a map; then the maps
+/// defined at run time (equation files, RuntimeMap<D>) of dimension 1 to 3.
 using AnyMap = std::variant<ComMap, HolmesMap, BouncingBallMap, StandardMap, LogisticMap,
                             HenonMap, LoziMap, IkedaMap, DelayedLogisticMap, TappedBallMap,
-                            TappedBallTwoRestitutionMap>;
+                            TappedBallTwoRestitutionMap,
+                            RuntimeMap<1>, RuntimeMap<2>, RuntimeMap<3>>;
+/// Number of built-in alternatives (the first ones of AnyMap).
+inline constexpr std::size_t builtin_map_count = 11;
+/// Largest dimension of a run-time map.
+inline constexpr int max_runtime_map_dimension = 3;
 
 /// The catalogue entry of a map is its `describe()` (tapdyn::SystemInfo, lib/core/system.hpp);
 /// the built-in maps join the process-wide SystemRegistry (kind SystemKind::map) in AnyMap's
@@ -37,7 +44,8 @@ using AnyMap = std::variant<ComMap, HolmesMap, BouncingBallMap, StandardMap, Log
 /// The built-in maps' entries, in the order of AnyMap's alternatives (stored in the registry).
 std::span<const SystemInfo* const> map_catalogue();
 
-/// The entry called `name`; throws InvalidArgument "unknown system 'x'; known: …".
+/// The entry called `name` (built-in or registered at run time); throws InvalidArgument
+/// "unknown system 'x'; known: …".
 const SystemInfo& find_map(std::string_view name);
 
 /// Pointer to the field of `m` holding parameter `name` (own parameters only), or nullptr.
