@@ -89,7 +89,7 @@ struct SystemInfo {
   bool forced = false;                    ///< flows: periodically forced (period 2π/ω)
   std::string divergence{};               ///< flows: div f if constant ("" otherwise)
   std::string origin = "built-in";        ///< "built-in", or the file a run-time system came from
-  std::string origin_hash;                ///< run-time systems: hash of the file's bytes (FNV-1a-64, hex)
+  std::string origin_hash = "";           ///< run-time systems: hash of the file's bytes (FNV-1a-64, hex)
 
   /// The own or physical parameter called `name`, or nullptr.
   const ParameterInfo* find_parameter(std::string_view name) const;
