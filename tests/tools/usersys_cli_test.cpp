@@ -120,7 +120,7 @@ TEST_CASE("--system-file: a bad file is one line with file:line:column, exit 2, 
     f << "name = \"bad\"\nkind = \"map\"\nequations = '''\nx' = 1.0 - a*x*x + y +\n'''\n"
          "[[variable]]\nname = \"x\"\ninitial = 0.1\n[[parameter]]\nname = \"a\"\ndefault = 1.4\n";
   }
-  for (const std::string sub : {"orbit", "sweep --param a=1:1.4:3"}) {
+  for (const std::string& sub : {"orbit", "sweep --param a=1:1.4:3"}) {
     CAPTURE(sub);
     const auto r = run_tapdyn(sub + " --system-file '" + bad + "' -o '" + out + "'");
     CHECK(r.status == 2);
@@ -139,7 +139,7 @@ TEST_CASE("--system-file: a bad file is one line with file:line:column, exit 2, 
 
 TEST_CASE("systems --system-file and systems file:FILE describe the file's system", "[unit]") {
   TempDir dir("usersys_cli_sys");
-  for (const std::string how : {"--system-file '" + henon_file + "'", "'file:" + henon_file + "'"}) {
+  for (const std::string& how : {"--system-file '" + henon_file + "'", "'file:" + henon_file + "'"}) {
     CAPTURE(how);
     const auto r = run_tapdyn("systems " + how);
     REQUIRE(r.status == 0);
