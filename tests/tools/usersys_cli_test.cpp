@@ -120,9 +120,9 @@ TEST_CASE("--system-file: a bad file is one line with file:line:column, exit 2, 
     f << "name = \"bad\"\nkind = \"map\"\nequations = '''\nx' = 1.0 - a*x*x + y +\n'''\n"
          "[[variable]]\nname = \"x\"\ninitial = 0.1\n[[parameter]]\nname = \"a\"\ndefault = 1.4\n";
   }
-  for (const std::string& sub : {"orbit", "sweep --param a=1:1.4:3"}) {
+  for (const char* sub : {"orbit", "sweep --param a=1:1.4:3"}) {
     CAPTURE(sub);
-    const auto r = run_tapdyn(sub + " --system-file '" + bad + "' -o '" + out + "'");
+    const auto r = run_tapdyn(std::string(sub) + " --system-file '" + bad + "' -o '" + out + "'");
     CHECK(r.status == 2);
     CHECK(r.err_lines() == 1);
     CHECK(r.err.find(bad + ":") != std::string::npos);
