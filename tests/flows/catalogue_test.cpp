@@ -10,7 +10,7 @@ using namespace tapdyn;
 using namespace tapdyn::flows;
 
 TEST_CASE("flow catalogue: names, defaults, overrides, intervals", "[unit]") {
-  REQUIRE(flow_catalogue().size() == std::variant_size_v<AnyFlow>);
+  REQUIRE(flow_catalogue().size() == builtin_flow_count);  // the run-time alternatives follow the built-ins
   for (const SystemInfo* ep : flow_catalogue()) {
     const SystemInfo& e = *ep;
     CAPTURE(e.name);

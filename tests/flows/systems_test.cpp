@@ -22,7 +22,18 @@ struct NoJacobian {
 }  // namespace
 
 // Every registered flow (the alternatives of AnyFlow): a new flow is tested without editing a list.
-TEMPLATE_LIST_TEST_CASE("analytic flow Jacobians match central differences", "[conformance]", AnyFlow) {
+namespace {
+template <class Seq>
+struct builtin_flows;
+template <std::size_t... I>
+struct builtin_flows<std::index_sequence<I...>> {
+  using type = std::tuple<std::variant_alternative_t<I, AnyFlow>...>;
+};
+// The built-in flows (the run-time alternatives of AnyFlow have nothing to evaluate without a file).
+using BuiltinFlows = builtin_flows<std::make_index_sequence<builtin_flow_count>>::type;
+}  // namespace
+
+TEMPLATE_LIST_TEST_CASE("analytic flow Jacobians match central differences", "[conformance]", BuiltinFlows) {
   using State = state_t<TestType>;
   const TestType f{};
   State x = State::LinSpaced(0.3, 1.7);

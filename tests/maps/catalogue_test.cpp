@@ -10,7 +10,7 @@ using namespace tapdyn;
 using namespace tapdyn::maps;
 
 TEST_CASE("every catalogue entry is complete and builds with its defaults", "[unit]") {
-  REQUIRE(map_catalogue().size() == std::variant_size_v<AnyMap>);
+  REQUIRE(map_catalogue().size() == builtin_map_count);  // the run-time alternatives follow the built-ins
   for (const SystemInfo* ep : map_catalogue()) {
     const SystemInfo& e = *ep;
     CAPTURE(e.name);

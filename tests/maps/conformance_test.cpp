@@ -14,7 +14,7 @@ using namespace tapdyn;
 // root solve (Brent to 4ε relative) yet catches any wrong sign, index or factor.
 constexpr double jacobian_rtol = 1e-6;
 
-TEMPLATE_LIST_TEST_CASE("analytic Jacobian agrees with central differences", "[conformance]", maps::AnyMap) {
+TEMPLATE_LIST_TEST_CASE("analytic Jacobian agrees with central differences", "[conformance]", testing::BuiltinMaps) {
   if constexpr (!has_jacobian<TestType>) {
     return;  // no analytic Jacobian (e.g. the tapped balls): analyses use central differences
   } else {
@@ -31,7 +31,7 @@ TEMPLATE_LIST_TEST_CASE("analytic Jacobian agrees with central differences", "[c
   }
 }
 
-TEMPLATE_LIST_TEST_CASE("map images are finite and deterministic", "[conformance]", maps::AnyMap) {
+TEMPLATE_LIST_TEST_CASE("map images are finite and deterministic", "[conformance]", testing::BuiltinMaps) {
   const TestType m{};
   std::mt19937_64 rng(7);
   for (int i = 0; i < 100; ++i) {
@@ -43,7 +43,7 @@ TEMPLATE_LIST_TEST_CASE("map images are finite and deterministic", "[conformance
   }
 }
 
-TEMPLATE_LIST_TEST_CASE("maps with constant det J have exactly the analytic value", "[conformance]", maps::AnyMap) {
+TEMPLATE_LIST_TEST_CASE("maps with constant det J have exactly the analytic value", "[conformance]", testing::BuiltinMaps) {
   const TestType m{};
   const auto& entry = maps::info(maps::AnyMap(m));
   const auto expected = testing::expected_det(m);

@@ -2,6 +2,9 @@
 #pragma once
 // Shared checks every map must pass (run over maps::AnyMap in tests/maps/conformance_test.cpp).
 #include <optional>
+#include <tuple>
+#include <utility>
+#include <variant>
 #include <random>
 #include <stdexcept>
 
@@ -9,6 +12,17 @@
 #include "tapdyn/maps/catalogue.hpp"
 
 namespace tapdyn::testing {
+
+/// The first N alternatives of a variant as a std::tuple type list (Catch2's TEMPLATE_LIST_TEST_CASE):
+/// the built-in systems of AnyMap/AnyFlow, without the run-time (equation-file) alternatives,
+/// which have nothing to evaluate until a file is loaded.
+template <class V, class Seq>
+struct first_alternatives;
+template <class V, std::size_t... I>
+struct first_alternatives<V, std::index_sequence<I...>> {
+  using type = std::tuple<std::variant_alternative_t<I, V>...>;
+};
+using BuiltinMaps = first_alternatives<maps::AnyMap, std::make_index_sequence<maps::builtin_map_count>>::type;
 
 /// A random state where the map is smooth (away from switching lines and kinks) and
 /// defined (the bouncing ball takes off), drawn from a box around the default IC.

@@ -52,7 +52,7 @@ std::string header_value(const std::string& path, const std::string& key) {
 }
 }  // namespace
 
-TEST_CASE("--system-file henon.toml: orbit and sweep rows byte-identical to --system henon", "[unit]") {
+TEST_CASE("system file (--system-file) henon.toml: orbit and sweep rows byte-identical to --system henon", "[unit]") {
   TempDir dir("usersys_cli");
   const std::string ref_orbit = dir.file("ref_orbit.dat"), ref_sweep = dir.file("ref_sweep.dat");
   REQUIRE(run_tapdyn("orbit --system henon --transient 100 --record 2000 -o '" + ref_orbit + "'").status == 0);
@@ -86,7 +86,7 @@ TEST_CASE("--system-file henon.toml: orbit and sweep rows byte-identical to --sy
   }
 }
 
-TEST_CASE("--system-file of XPPAUT's Lorenz .ode: poincare crossings agree with --system lorenz", "[unit]") {
+TEST_CASE("system file (--system-file) of XPPAUT's Lorenz .ode: poincare crossings agree with --system lorenz", "[unit]") {
   TempDir dir("usersys_cli_ode");
   const std::string ref = dir.file("ref.dat"), user = dir.file("user.dat");
   const std::string args = " --plane z=27 --crossings 200 --transient 5 -o ";
@@ -112,7 +112,7 @@ TEST_CASE("--system-file of XPPAUT's Lorenz .ode: poincare crossings agree with 
   CHECK(worst <= 1e-12);
 }
 
-TEST_CASE("--system-file: a bad file is one line with file:line:column, exit 2, no output", "[unit]") {
+TEST_CASE("system file (--system-file): a bad file is one line with file:line:column, exit 2, no output", "[unit]") {
   TempDir dir("usersys_cli_bad");
   const std::string bad = dir.file("bad.toml"), out = dir.file("out.dat");
   {
