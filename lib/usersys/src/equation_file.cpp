@@ -14,6 +14,8 @@
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/number.hpp"
 
+#include "tapdyn/core/table.hpp"
+
 namespace tapdyn::usersys {
 
 std::string_view to_string(SystemKind k) { return k == SystemKind::map ? "map" : "flow"; }
@@ -29,19 +31,6 @@ std::string at(std::string_view file, SourcePos p) {
   return s + ": ";
 }
 
-/// FNV-1a 64-bit hash of the bytes, as 16 hex digits (a cache key, not a security hash:
-/// the cached object is also checked against the full source text, see codegen.cpp).
-std::string fnv1a_hex(std::string_view bytes) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  static const char* digits = "0123456789abcdef";
-  std::string s(16, '0');
-  for (int i = 15; i >= 0; --i, h >>= 4) s[static_cast<std::size_t>(i)] = digits[h & 15u];
-  return s;
-}
 
 bool reserved(std::string_view n) {
   if (n == "t" || n == "pi" || n == "pow" || n == "heaviside" || n == "fabs" || n == "ln") return true;
@@ -806,6 +795,15 @@ SystemSpec load_system_file(const std::filesystem::path& path) {
   std::ostringstream ss;
   ss << in.rdbuf();
   return parse_system_text(ss.str(), path.string(), format);
+}
+
+std::string fnv1a_hex(std::string_view bytes) {
+  const std::uint64_t h = fnv1a(bytes);  // core's FNV-1a (the shard check uses the same)
+  static const char* digits = "0123456789abcdef";
+  std::string s(16, '0');
+  std::uint64_t v = h;
+  for (int i = 15; i >= 0; --i, v >>= 4) s[static_cast<std::size_t>(i)] = digits[v & 15u];
+  return s;
 }
 
 }  // namespace tapdyn::usersys

@@ -50,17 +50,6 @@ namespace {
 
 using Kernel = void (*)(const double*, const double*, double, double*);
 
-std::string fnv1a_hex(std::string_view bytes) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  static const char* digits = "0123456789abcdef";
-  std::string s(16, '0');
-  for (int i = 15; i >= 0; --i, h >>= 4) s[static_cast<std::size_t>(i)] = digits[h & 15u];
-  return s;
-}
 
 // The helpers of the generated code: textually the same semantics as usersys::apply.
 constexpr const char* prelude = R"(#include <cmath>

@@ -65,4 +65,9 @@ std::vector<double> default_parameters(const SystemSpec& s);
 /// expression of the parameters alone nonzero. Throws InvalidArgument naming the parameter.
 void check_parameters(const SystemSpec& s, const std::vector<double>& p);
 
+/// FNV-1a 64-bit hash of the bytes (core's fnv1a) as 16 hex digits: the content hash of an
+/// equation file and the key of its compiled code in the cache (not a security hash: the cached
+/// object is also checked against the full source text).
+std::string fnv1a_hex(std::string_view bytes);
+
 }  // namespace tapdyn::usersys
