@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: MIT
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 
@@ -147,5 +150,135 @@ TEST_CASE("two outputs, or an output and an input, that are one file are refused
                     Catch::Contains("the input --input"));
   CHECK_THROWS_WITH(check_distinct_paths({{(d / "soft.dat").string(), "-o"}}, {{a, "--case"}}), Catch::Contains("--case"));
   CHECK_NOTHROW(check_distinct_paths({{a, "-o"}, {b, "--plot"}, {"-", "x"}, {"", "y"}}, {{"-", "z"}}));
+  fs::remove_all(d);
+}
+
+namespace {
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+/// No FILE.tmp.<pid> (or its .old backup) left in `d`.
+bool no_temporaries(const fs::path& d) {
+  for (const auto& e : fs::directory_iterator(d))
+    if (e.path().filename().string().find(".tmp.") != std::string::npos) return false;
+  return true;
+}
+/// The previous run's set: a.dat, b.dat and c.dat holding "old a" and so on.
+void previous_set(const fs::path& d) {
+  for (const char* n : {"a.dat", "b.dat", "c.dat"}) std::ofstream(d / n) << "old " << n[0] << "\n";
+}
+const std::vector<std::string> family{"a.dat", "b.dat", "c.dat", "a.png"};
+}  // namespace
+
+TEST_CASE("OutputSet: the files appear together on commit, and the family's stale files go", "[unit]") {
+  const fs::path d = temp_dir() / "set";
+  fs::create_directories(d);
+  previous_set(d);
+  std::ofstream(d / "a.png") << "old picture\n";
+  std::ofstream(d / "notes.txt") << "the user's\n";  // not of the family: kept
+  {
+    OutputSet set(d.string(), family);
+    set.open("a.dat").write("new a\n");
+    set.write_table("b.dat", Provenance{"test", "test", {}, {}}, {"x"}, "1\n");
+    CHECK(slurp(d / "a.dat") == "old a\n");  // nothing replaced before commit
+    CHECK(slurp(d / "c.dat") == "old c\n");
+    set.commit();
+    CHECK(set.paths() == std::vector<std::string>{(d / "a.dat").string(), (d / "b.dat").string()});
+  }
+  CHECK(slurp(d / "a.dat") == "new a\n");
+  CHECK(slurp(d / "b.dat").find("# x\n1\n") != std::string::npos);
+  // c.dat and a.png belong to an earlier run of this kind, which this run did not write.
+  CHECK_FALSE(fs::exists(d / "c.dat"));
+  CHECK_FALSE(fs::exists(d / "a.png"));
+  CHECK(fs::exists(d / "notes.txt"));
+  CHECK(no_temporaries(d));
+  {
+    OutputSet set(d.string(), family);
+    set.open("c.dat").write("never\n");
+  }  // destroyed without commit (an exception in the run): nothing changes
+  CHECK_FALSE(fs::exists(d / "c.dat"));
+  CHECK(slurp(d / "a.dat") == "new a\n");
+  CHECK(no_temporaries(d));
+  fs::remove_all(d);
+}
+
+TEST_CASE("OutputSet: a failure in the last file leaves the previous set intact", "[unit]") {
+  const fs::path d = temp_dir() / "set_fail";
+  fs::create_directories(d);
+  SECTION("the last file does not fit (a full disk: the flush at commit fails)") {
+    previous_set(d);
+    // RLIMIT_FSIZE makes writes past 64 KiB fail with EFBIG, as ENOSPC would on a full disk (tests
+    // run as root, so a read-only directory would not stop them). SIGXFSZ ignored: the write fails.
+    struct rlimit old {};
+    REQUIRE(::getrlimit(RLIMIT_FSIZE, &old) == 0);
+    const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+    struct rlimit small = old;
+    small.rlim_cur = 64 * 1024;
+    REQUIRE(::setrlimit(RLIMIT_FSIZE, &small) == 0);
+    bool threw = false;
+    try {
+      OutputSet set(d.string(), family);
+      set.open("a.dat").write("new a\n");
+      set.open("b.dat").write("new b\n");
+      set.open("c.dat").write(std::string(100 * 1024, 'c'));  // buffered (1 MiB stdio buffer): fails at commit
+      set.commit();
+    } catch (const IoError& e) {
+      threw = true;
+      CHECK_THAT(e.what(), Catch::Contains("c.dat"));
+    }
+    ::setrlimit(RLIMIT_FSIZE, &old);
+    std::signal(SIGXFSZ, old_handler);
+    CHECK(threw);
+  }
+  SECTION("the last file cannot be renamed (a directory in its place): the renames before it are undone") {
+    previous_set(d);
+    fs::remove(d / "c.dat");
+    fs::create_directory(d / "c.dat");
+    std::ofstream(d / "c.dat" / "inside") << "x\n";
+    OutputSet set(d.string(), family);
+    set.open("a.dat").write("new a\n");
+    set.open("b.dat").write("new b\n");
+    set.open("c.dat").write("new c\n");
+    CHECK_THROWS_WITH(set.commit(), Catch::Contains("c.dat") && Catch::Contains("none of this run's files"));
+    CHECK(fs::is_directory(d / "c.dat"));
+    fs::remove_all(d / "c.dat");
+    std::ofstream(d / "c.dat") << "old c\n";  // for the common checks below
+  }
+  CHECK(slurp(d / "a.dat") == "old a\n");
+  CHECK(slurp(d / "b.dat") == "old b\n");
+  CHECK(slurp(d / "c.dat") == "old c\n");
+  CHECK(no_temporaries(d));
+  fs::remove_all(d);
+}
+
+TEST_CASE("OutputSet: SIGTERM before the commit removes every temporary of the set", "[unit]") {
+  const fs::path d = temp_dir() / "set_signal";
+  fs::create_directories(d);
+  previous_set(d);
+  const pid_t pid = ::fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    // As in tapdyn's main: no earlier handler (Catch2 installs its own for SIGTERM, to which the
+    // cleanup would hand the signal).
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, SIG_DFL);
+    install_signal_cleanup();
+    OutputSet set(d.string(), family);
+    set.open("a.dat").write("new a\n");
+    set.open("b.dat").write("new b\n");
+    AtomicFile& c = set.open("c.dat");
+    c.write("new c\n");
+    c.finish();  // a finished (flushed, closed) temporary is still the cleanup's to remove
+    if (!fs::exists(c.temporary())) ::_exit(3);
+    std::raise(SIGTERM);
+    ::_exit(0);  // not reached
+  }
+  int status = 0;
+  REQUIRE(::waitpid(pid, &status, 0) == pid);
+  CHECK(WIFSIGNALED(status));
+  CHECK(WTERMSIG(status) == SIGTERM);
+  CHECK(slurp(d / "a.dat") == "old a\n");
+  CHECK(slurp(d / "c.dat") == "old c\n");
+  CHECK(no_temporaries(d));
   fs::remove_all(d);
 }

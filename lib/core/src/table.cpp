@@ -5,9 +5,11 @@
 #include <linux/fs.h>
 #include <unistd.h>
 
+#include <pthread.h>
 #include <signal.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cerrno>
@@ -280,25 +282,39 @@ bool replace(const std::string& tmp, const std::string& path) {
 }
 }  // namespace
 
+void AtomicFile::finish() {
+  if (done_ || finished_ || discard_ || is_stdout()) return;
+  const bool ok = std::fflush(file_) == 0;
+  const int flush_errno = errno;
+  const int close_rc = std::fclose(file_);
+  const std::string reason = std::strerror(ok ? errno : flush_errno);
+  file_ = nullptr;
+  finished_ = true;
+  if (!ok || close_rc != 0) {
+    discard();
+    throw IoError("cannot finish output file '" + path_ + "': " + reason);
+  }
+}
+
 void AtomicFile::commit() {
   if (done_) return;
-  done_ = true;
   if (discard_) {
+    done_ = true;
     std::fclose(file_);
     file_ = nullptr;
     return;
   }
   if (is_stdout()) {
+    done_ = true;
     std::fflush(stdout);
     return;
   }
   // No fsync: the rename alone makes FILE appear whole or not at all to every reader, and
   // an interrupted or failed run leaves no FILE. Without it a power loss can leave FILE
   // empty or partial; an fsync would prevent that for ~35 ms per 13 MB (docs/performance.md).
-  const bool ok = std::fflush(file_) == 0;
-  const int close_rc = std::fclose(file_);
-  file_ = nullptr;
-  const bool replaced = ok && close_rc == 0 && replace(tmp_, path_);
+  finish();
+  done_ = true;
+  const bool replaced = replace(tmp_, path_);
   const std::string reason = std::strerror(errno);
   unregister_temporary(tmp_.c_str());
   if (!replaced) {
@@ -308,17 +324,148 @@ void AtomicFile::commit() {
 }
 
 void AtomicFile::discard() {
+  const bool was_done = done_;
   done_ = true;
-  if (is_stdout() || !file_) return;
+  if (is_stdout()) return;
   if (discard_) {
-    std::fclose(file_);
+    if (file_) std::fclose(file_);
     file_ = nullptr;
     return;
   }
-  std::fclose(file_);
-  file_ = nullptr;
+  if (file_) {
+    std::fclose(file_);
+    file_ = nullptr;
+  } else if (!finished_ || was_done) {
+    return;  // nothing open: committed, or already discarded
+  }
   std::remove(tmp_.c_str());
   unregister_temporary(tmp_.c_str());
+}
+
+namespace {
+/// One file of an OutputSet put in place, and how to undo it.
+struct Placed {
+  std::string tmp, path, backup;  ///< backup: the old file moved aside (no RENAME_EXCHANGE)
+  bool exchanged = false;         ///< the old file is now under `tmp`
+};
+
+bool place(const std::string& tmp, const std::string& path, Placed& p) {
+  namespace fs = std::filesystem;
+  p.tmp = tmp;
+  p.path = path;
+  std::error_code ec;
+  const auto st = fs::symlink_status(path, ec);
+  if (fs::is_directory(st)) {
+    errno = EISDIR;
+    return false;
+  }
+  if (!fs::exists(st)) return std::rename(tmp.c_str(), path.c_str()) == 0;
+  if (::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, path.c_str(), RENAME_EXCHANGE) == 0) {
+    p.exchanged = true;
+    return true;
+  }
+  // No exchange on this filesystem: the old file moves aside first, so that it can come back.
+  p.backup = tmp + ".old";
+  if (std::rename(path.c_str(), p.backup.c_str()) != 0) {
+    p.backup.clear();
+    return false;
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) == 0) return true;
+  const int saved = errno;
+  std::rename(p.backup.c_str(), path.c_str());
+  p.backup.clear();
+  errno = saved;
+  return false;
+}
+
+/// Puts the previous file back (or removes the new one if there was none); the new one returns to `tmp`.
+void undo(const Placed& p) {
+  if (p.exchanged) {
+    ::renameat2(AT_FDCWD, p.tmp.c_str(), AT_FDCWD, p.path.c_str(), RENAME_EXCHANGE);
+    return;
+  }
+  std::rename(p.path.c_str(), p.tmp.c_str());
+  if (!p.backup.empty()) std::rename(p.backup.c_str(), p.path.c_str());
+}
+
+/// Blocks the signals of install_signal_cleanup() for its lifetime (pending ones arrive after).
+class BlockCleanupSignals {
+ public:
+  BlockCleanupSignals() {
+    sigset_t set;
+    sigemptyset(&set);
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&set, sig);
+    ::pthread_sigmask(SIG_BLOCK, &set, &old_);
+  }
+  ~BlockCleanupSignals() { ::pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
+  BlockCleanupSignals(const BlockCleanupSignals&) = delete;
+  BlockCleanupSignals& operator=(const BlockCleanupSignals&) = delete;
+
+ private:
+  sigset_t old_;
+};
+}  // namespace
+
+OutputSet::OutputSet(std::string dir, std::vector<std::string> family) : dir_(std::move(dir)), family_(std::move(family)) {}
+
+OutputSet::~OutputSet() = default;  // the AtomicFiles remove their temporaries
+
+std::string OutputSet::path(const std::string& name) const { return (std::filesystem::path(dir_) / name).string(); }
+
+AtomicFile& OutputSet::open(const std::string& name) {
+  TAPDYN_ASSERT(std::find(family_.begin(), family_.end(), name) != family_.end());
+  for (const auto& f : files_) TAPDYN_ASSERT(f.first != name);
+  files_.emplace_back(name, std::make_unique<AtomicFile>(path(name)));
+  return *files_.back().second;
+}
+
+void OutputSet::write_table(const std::string& name, const Provenance& p, const std::vector<std::string>& columns,
+                            const std::string& body) {
+  AtomicFile& f = open(name);
+  f.write(table_header(p, columns));
+  f.write(body);
+}
+
+std::vector<std::string> OutputSet::paths() const {
+  std::vector<std::string> v;
+  for (const auto& f : files_) v.push_back(f.second->path());
+  return v;
+}
+
+void OutputSet::commit() {
+  // 1. Every temporary complete (a full disk fails here, before anything is renamed).
+  for (auto& f : files_) f.second->finish();
+  // 2. The renames, not to be split by an interrupt; a failed one undoes those before it.
+  const BlockCleanupSignals blocked;
+  std::vector<Placed> placed;
+  for (auto& f : files_) {
+    Placed p;
+    if (place(f.second->tmp_, f.second->path_, p)) {
+      placed.push_back(p);
+      continue;
+    }
+    const std::string reason = std::strerror(errno);
+    for (auto it = placed.rbegin(); it != placed.rend(); ++it) undo(*it);
+    for (auto& g : files_) g.second->discard();  // the new files, back under their temporaries
+    throw IoError("cannot finish output file '" + f.second->path_ + "': " + reason +
+                  "; none of this run's files in '" + dir_ + "' was replaced");
+  }
+  for (std::size_t i = 0; i < placed.size(); ++i) {
+    if (placed[i].exchanged) std::remove(placed[i].tmp.c_str());  // the old file
+    if (!placed[i].backup.empty()) std::remove(placed[i].backup.c_str());
+    unregister_temporary(files_[i].second->tmp_.c_str());
+    files_[i].second->done_ = true;
+  }
+  // 3. The family's files that this run did not write are an earlier run's: removed.
+  for (const auto& name : family_) {
+    if (std::any_of(files_.begin(), files_.end(), [&](const auto& f) { return f.first == name; })) continue;
+    const std::string stale = path(name);
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(std::filesystem::symlink_status(stale, ec))) continue;
+    if (!std::filesystem::remove(stale, ec) && ec)
+      throw IoError("wrote the files of this run into '" + dir_ + "' but cannot remove the earlier run's '" + stale +
+                    "': " + ec.message());
+  }
 }
 
 void check_writable(const std::string& path, std::string_view what) {
