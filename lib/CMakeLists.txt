@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: MIT
 # Modules form a DAG (docs/design.md): core <- maps, flows, dem, bsr, hamiltonian;
 # analysis sees only core's concepts; app (the application layer: run by name, write, plot)
-# may use all of them and nothing depends on it but tools/. bihamiltonian uses core and hamiltonian.
+# may use all of them and nothing depends on it but tools/. bihamiltonian uses core and hamiltonian;
+# no other physics module uses another (bsr takes its floor motion from core, not from dem).
 # Each lib/<module>/CMakeLists.txt is one tapdyn_add_module() call (cmake/TapdynModule.cmake):
 # target tapdyn::<module>, installed and exported.
 add_subdirectory(core)

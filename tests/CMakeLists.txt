@@ -57,11 +57,11 @@ target_compile_definitions(tapdyn_flows_peer_tests PRIVATE TAPDYN_SOURCE_DIR="${
 catch_discover_tests(tapdyn_flows_peer_tests TEST_SPEC "[peer]" TEST_PREFIX "flows.peer."
   PROPERTIES LABELS peer SKIP_REGULAR_EXPRESSION "SKIPPED:")
 tapdyn_add_tests(app
-  SOURCES app/sweep_test.cpp app/scan2d_test.cpp app/merge_test.cpp app/column_map_test.cpp
+  SOURCES app/sweep_test.cpp app/scan2d_test.cpp app/merge_test.cpp app/column_map_test.cpp app/compare_test.cpp
   LIBS tapdyn::app)
 tapdyn_add_tests(tools
   SOURCES tools/cli_test.cpp tools/golden_test.cpp tools/hamiltonian_cli_test.cpp tools/bsr_cli_test.cpp
-          tools/flows_cli_test.cpp tools/usersys_cli_test.cpp
+          tools/flows_cli_test.cpp tools/usersys_cli_test.cpp tools/output_set_cli_test.cpp
   LIBS tapdyn::core)
 target_compile_definitions(tapdyn_tools_tests PRIVATE
   TAPDYN_EXE="$<TARGET_FILE:tapdyn>"
@@ -80,8 +80,8 @@ tapdyn_add_tests(hamiltonian
           hamiltonian/physics_test.cpp hamiltonian/case_test.cpp
   LIBS tapdyn::hamiltonian OpenMP::OpenMP_CXX)
 tapdyn_add_tests(bsr
-  SOURCES bsr/bsr_test.cpp bsr/equilibrium_test.cpp bsr/compare_test.cpp bsr/lagrangian_test.cpp
-  LIBS tapdyn::bsr tapdyn::dem tapdyn::core)
+  SOURCES bsr/bsr_test.cpp bsr/equilibrium_test.cpp bsr/lagrangian_test.cpp
+  LIBS tapdyn::bsr tapdyn::core)
 tapdyn_add_tests(flows
   SOURCES flows/systems_test.cpp flows/poincare_test.cpp flows/lyapunov_test.cpp
           flows/dimension_test.cpp flows/catalogue_test.cpp

@@ -18,6 +18,6 @@ add_executable(tapdyn
   dimension.cpp
   bihamiltonian.cpp
   system_file.cpp)
-target_link_libraries(tapdyn PRIVATE tapdyn::app tapdyn::dem tapdyn::bsr tapdyn::hamiltonian tapdyn::bihamiltonian tapdyn::flows tapdyn::usersys GSL::gsl tapdyn::warnings)
+target_link_libraries(tapdyn PRIVATE tapdyn::app tapdyn::bihamiltonian tapdyn::flows tapdyn::usersys GSL::gsl tapdyn::warnings)
 tapdyn_precompile(tapdyn)
 install(TARGETS tapdyn RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// The flags that `tapdyn bsr` and `tapdyn compare` share: the case, its overrides, the output
-/// directory and the continuum solver's CaseOptions (docs/cli.md, docs/bsr.md).
+/// directory and the continuum solver's BsrCaseOptions (docs/cli.md, docs/bsr.md).
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
-#include "tapdyn/bsr/output.hpp"
+#include "tapdyn/app/bsr_run.hpp"
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/number.hpp"
 
@@ -17,16 +17,16 @@ struct BsrCaseFlags {
   std::string case_file;
   std::vector<std::string> sets;
   std::string dir;
-  bsr::CaseOptions options;
+  app::BsrCaseOptions options;
   std::string scheme = "eulerian", closure = "contact";
   CLI::Option* courant = nullptr;
   /// Parses the text flags into `options` (InvalidArgument naming the flag).
   void finish() {
-    // CaseOptions::courant = 0 means the scheme's default; a value given on the command line must be
+    // BsrCaseOptions::courant = 0 means the scheme's default; a value given on the command line must be
     // a Courant number.
     if (courant && courant->count() > 0 && !(options.courant > 0.0 && options.courant <= 1.0))
       throw InvalidArgument("--courant: courant = " + format_double(options.courant) + "; must be in (0, 1]");
-    options.scheme = bsr::parse_scheme(scheme, "--scheme");
+    options.scheme = app::parse_bsr_scheme(scheme, "--scheme");
     options.closure = bsr::lagrangian::parse_closure(closure, "--closure");
   }
 };

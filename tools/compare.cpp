@@ -1,21 +1,18 @@
 // SPDX-License-Identifier: MIT
 // tapdyn compare: the DEM and the BSR model on one case (paper Figs. 4-6), S(t) of eq. (10), KE/KE_max, m0 fit.
-#include <filesystem>
-#include <iostream>
 #include <memory>
 
 #include "bsr_flags.hpp"
+#include "report.hpp"
 #include "subcommands.hpp"
-#include "tapdyn/bsr/compare.hpp"
-#include "tapdyn/core/error.hpp"
-#include "tapdyn/core/gnuplot.hpp"
+#include "tapdyn/app/compare.hpp"
 
 namespace tapdyn::tools {
 
 cli::Subcommand add_compare(CLI::App& app) {
   struct Flags : BsrCaseFlags {
     bool plot = false;
-    bsr::FitOptions fit;
+    app::FitOptions fit;
   };
   auto f = std::make_shared<Flags>();
   auto* sub = app.add_subcommand("compare", "DEM against the BSR continuum model on one case: S(t) (eq. 10), KE, m0 fit");
@@ -31,31 +28,9 @@ cli::Subcommand add_compare(CLI::App& app) {
   sub->add_option("--fit-low", f->fit.low, "fit bracket: lower factor of the starting m0 (default 0.25)");
   sub->add_option("--fit-high", f->fit.high, "fit bracket: upper factor of the starting m0 (default 4)");
   return {sub, [f]() {
-            dem::DemCase c = f->case_file.empty() ? dem::DemCase{} : dem::load_case(f->case_file);
-            for (const auto& s : f->sets) dem::apply_setting(c, s);
             f->finish();
-            if (f->plot) require_gnuplot();
-            const std::filesystem::path dir(f->dir);
-            check_output_directory(f->dir);
-            const bsr::Comparison r = bsr::compare(c, f->options, f->fit);
-            if (r.dem.status != Status::ok) {
-              cli::inform("compare", "error: DEM run: " + r.dem.message + "; nothing written");
-              return cli::exit_failure;
-            }
-            std::cout << bsr::summary(r);
-            std::error_code ec;
-            std::filesystem::create_directories(dir, ec);
-            if (ec) throw IoError("cannot create output directory '" + f->dir + "': " + ec.message());
-            Provenance p{"compare", cli::command_line(), {}, {}};
-            bsr::describe(c, r.setup, r.bsr, p);
-            for (const auto& file : bsr::write_comparison(c, r, p, f->dir)) cli::inform("compare", "wrote " + file);
-            if (f->plot)
-              for (const auto& png : bsr::plot_comparison(c, r, f->dir)) cli::inform("compare", "wrote " + png);
-            if (r.bsr.status != Status::ok) {
-              cli::inform("compare", "error: BSR run: " + r.bsr.message);
-              return cli::exit_failure;
-            }
-            return cli::exit_ok;
+            return finish("compare",
+                          app::run_compare({{f->case_file, f->sets}, f->options, f->fit, f->dir, f->plot, cli::command_line()}));
           }};
 }
 

@@ -4,7 +4,9 @@
 #include <memory>
 
 #include "hamiltonian_flags.hpp"
+#include "report.hpp"
 #include "subcommands.hpp"
+#include "tapdyn/app/hamiltonian.hpp"
 
 namespace tapdyn::tools {
 
@@ -20,20 +22,8 @@ cli::Subcommand add_hamiltonian(CLI::App& app) {
             note_given(*sub, *f);
             const auto config = hamiltonian::resolve(f->run);
             cli::check_outputs(f->out, {}, true, {{f->run.case_file, "--case"}});
-            AtomicFile out(f->out.output);
-            const auto result = hamiltonian::run(config);
-            hamiltonian::write_trajectory(result, Provenance{"hamiltonian", cli::command_line(), {}, {}}, out);
-            out.commit();
-            if (!out.is_stdout()) cli::inform("hamiltonian", "wrote " + f->out.output);
-            if (result.result.status != Status::ok) {
-              cli::inform("hamiltonian", std::string(to_string(result.result.status)) + ": " + result.result.message);
-              return cli::exit_failure;
-            }
-            if (!f->out.plot.empty()) {
-              hamiltonian::plot_trajectory(f->out.output, f->out.plot, result);
-              cli::inform("hamiltonian", "wrote " + f->out.plot);
-            }
-            return cli::exit_ok;
+            const auto report = app::run_hamiltonian({config, f->out.output, f->out.plot, cli::command_line()});
+            return finish("hamiltonian", report);
           }};
 }
 

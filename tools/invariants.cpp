@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: MIT
 // tapdyn invariants: integrate over [0, 10T] and check the conserved quantities.
-#include <iostream>
 #include <memory>
 
 #include "hamiltonian_flags.hpp"
+#include "report.hpp"
 #include "subcommands.hpp"
+#include "tapdyn/app/hamiltonian.hpp"
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/number.hpp"
 
@@ -30,23 +31,8 @@ cli::Subcommand add_invariants(CLI::App& app) {
             if (config.integrate.steps > (1LL << 40)) throw InvalidArgument("--steps too large for a 10T run");
             config.integrate.steps *= 10;
             cli::check_outputs(f->h.out, {}, true, {{f->h.run.case_file, "--case"}});
-            const bool to_file = f->h.out.output != "-";
-            std::unique_ptr<AtomicFile> out;
-            if (to_file) out = std::make_unique<AtomicFile>(f->h.out.output);
-            const auto result = hamiltonian::run(config);
-            const auto errors = hamiltonian::invariant_errors(result);
-            const auto summary = hamiltonian::summarise(result, errors, f->tolerance);
-            std::cout << hamiltonian::invariant_report(result, summary, f->tolerance);
-            if (out) {
-              hamiltonian::write_invariant_errors(result, errors, summary, Provenance{"invariants", cli::command_line(), {}, {}}, *out);
-              out->commit();
-              cli::inform("invariants", "wrote " + f->h.out.output);
-              if (!f->h.out.plot.empty()) {
-                hamiltonian::plot_invariant_errors(f->h.out.output, f->h.out.plot, result);
-                cli::inform("invariants", "wrote " + f->h.out.plot);
-              }
-            }
-            return summary.pass ? cli::exit_ok : cli::exit_failure;
+            const auto report = app::run_invariants({config, f->h.out.output, f->h.out.plot, cli::command_line()}, f->tolerance);
+            return finish("invariants", report);
           }};
 }
 

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
 tapdyn_add_module(bsr
-  SOURCES src/bsr.cpp src/output.cpp src/compare.cpp src/lagrangian.cpp src/lagrangian_closures.cpp
-  PUBLIC tapdyn::core tapdyn::dem
+  SOURCES src/bsr.cpp src/lagrangian.cpp src/lagrangian_closures.cpp
+  PUBLIC tapdyn::core
   PRIVATE GSL::gsl)

@@ -10,6 +10,7 @@
 
 #include "support/catch.hpp"
 #include "tapdyn/core/error.hpp"
+#include "tapdyn/core/output_set.hpp"
 #include "tapdyn/core/table.hpp"
 
 using namespace tapdyn;
@@ -179,7 +180,7 @@ TEST_CASE("OutputSet: the files appear together on commit, and the family's stal
   std::ofstream(d / "notes.txt") << "the user's\n";  // not of the family: kept
   {
     OutputSet set(d.string(), family);
-    set.open("a.dat").write("new a\n");
+    set.write("a.dat", "new a\n");
     set.write_table("b.dat", Provenance{"test", "test", {}, {}}, {"x"}, "1\n");
     CHECK(slurp(d / "a.dat") == "old a\n");  // nothing replaced before commit
     CHECK(slurp(d / "c.dat") == "old c\n");
@@ -195,7 +196,7 @@ TEST_CASE("OutputSet: the files appear together on commit, and the family's stal
   CHECK(no_temporaries(d));
   {
     OutputSet set(d.string(), family);
-    set.open("c.dat").write("never\n");
+    set.write("c.dat", "never\n");
   }  // destroyed without commit (an exception in the run): nothing changes
   CHECK_FALSE(fs::exists(d / "c.dat"));
   CHECK(slurp(d / "a.dat") == "new a\n");
@@ -219,9 +220,9 @@ TEST_CASE("OutputSet: a failure in the last file leaves the previous set intact"
     bool threw = false;
     try {
       OutputSet set(d.string(), family);
-      set.open("a.dat").write("new a\n");
-      set.open("b.dat").write("new b\n");
-      set.open("c.dat").write(std::string(100 * 1024, 'c'));  // buffered (1 MiB stdio buffer): fails at commit
+      set.write("a.dat", "new a\n");
+      set.write("b.dat", "new b\n");
+      set.write("c.dat", std::string(100 * 1024, 'c'));  // buffered (1 MiB stdio buffer): fails at commit
       set.commit();
     } catch (const IoError& e) {
       threw = true;
@@ -237,9 +238,9 @@ TEST_CASE("OutputSet: a failure in the last file leaves the previous set intact"
     fs::create_directory(d / "c.dat");
     std::ofstream(d / "c.dat" / "inside") << "x\n";
     OutputSet set(d.string(), family);
-    set.open("a.dat").write("new a\n");
-    set.open("b.dat").write("new b\n");
-    set.open("c.dat").write("new c\n");
+    set.write("a.dat", "new a\n");
+    set.write("b.dat", "new b\n");
+    set.write("c.dat", "new c\n");
     CHECK_THROWS_WITH(set.commit(), Catch::Contains("c.dat") && Catch::Contains("none of this run's files"));
     CHECK(fs::is_directory(d / "c.dat"));
     fs::remove_all(d / "c.dat");
@@ -264,12 +265,12 @@ TEST_CASE("OutputSet: SIGTERM before the commit removes every temporary of the s
     for (int sig : {SIGINT, SIGTERM, SIGHUP}) std::signal(sig, SIG_DFL);
     install_signal_cleanup();
     OutputSet set(d.string(), family);
-    set.open("a.dat").write("new a\n");
-    set.open("b.dat").write("new b\n");
-    AtomicFile& c = set.open("c.dat");
-    c.write("new c\n");
-    c.finish();  // a finished (flushed, closed) temporary is still the cleanup's to remove
-    if (!fs::exists(c.temporary())) ::_exit(3);
+    set.write("a.dat", "new a\n");
+    set.write("b.dat", "new b\n");
+    set.write("c.dat", "new c\n");
+    set.finish();  // finished (flushed, closed) temporaries are still the cleanup's to remove
+    for (const auto& t : set.temporaries())
+      if (!fs::exists(t)) ::_exit(3);
     std::raise(SIGTERM);
     ::_exit(0);  // not reached
   }

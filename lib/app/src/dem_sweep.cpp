@@ -12,7 +12,8 @@
 #include "tapdyn/core/system.hpp"
 #include "tapdyn/core/gnuplot.hpp"
 #include "tapdyn/core/number.hpp"
-#include "tapdyn/dem/output.hpp"
+#include "rows.hpp"
+#include "tapdyn/app/dem_run.hpp"
 #include "tapdyn/dem/run.hpp"
 
 namespace tapdyn::app {
@@ -119,20 +120,13 @@ DemColumnResult run_dem_column(const dem::DemCase& c, long long taps, long long 
 
 std::vector<std::string> dem_sweep_columns(const DemSweepConfig& c) {
   std::vector<std::string> cols{c.param.name, "status", "period"};
-  for (const auto& s : dem::section_columns()) cols.push_back(s);
+  for (const auto& s : dem_section_columns()) cols.push_back(s);
   return cols;
 }
 
 DemSweepSummary run_dem_sweep(const DemSweepConfig& c, Provenance base, AtomicFile& out) {
   validate(c);
-  dem::DemCase shown = prepared(c.base, c.taps);
-  visit_fields(shown, [&](std::string_view name, auto& ref, const char*) {
-    using T = std::remove_reference_t<decltype(ref)>;
-    if (name == c.param.name) return;
-    if constexpr (std::is_same_v<T, std::string>) base.add("case " + std::string(name), ref);
-    else if constexpr (std::is_same_v<T, bool>) base.add("case " + std::string(name), std::string(ref ? "true" : "false"));
-    else base.add("case " + std::string(name), ref);
-  });
+  detail::describe_case(prepared(c.base, c.taps), base, "case ", c.param.name);
   base.add("system", std::string("dem-column (lib/dem: Walton-Braun column, section events per tap)"));
   base.add("param " + c.param.name, c.param.to_string() + " (" + std::string(to_string(c.param.scale)) + ")");
   base.add("taps", c.taps);
@@ -148,7 +142,7 @@ DemSweepSummary run_dem_sweep(const DemSweepConfig& c, Provenance base, AtomicFi
   }
   base.note("status codes: 0 ok, 5 overlap_exceeded (one row of zeros); period of the section vectors "
             "(com_y_start, com_v_start, rise, v_takeoff, phase_impact, v_impact) after the transient, 0: none");
-  dem::section_notes(base);
+  dem_section_notes(base);
   out.write(table_header(base, dem_sweep_columns(c)));
 
   const long long size = c.param.count;
@@ -172,7 +166,7 @@ DemSweepSummary run_dem_sweep(const DemSweepConfig& c, Provenance base, AtomicFi
         append_int(prefix, r.period);
         prefix += ' ';
         if (r.status == Status::ok) {
-          const std::string body = dem::section_rows(r.taps);
+          const std::string body = dem_section_rows(r.taps);
           std::size_t at = 0;
           while (at < body.size()) {
             const std::size_t nl = body.find('\n', at);
@@ -182,7 +176,7 @@ DemSweepSummary run_dem_sweep(const DemSweepConfig& c, Provenance base, AtomicFi
           }
         } else {
           sl.rows += prefix;
-          for (std::size_t i = 0; i < dem::section_columns().size(); ++i) sl.rows += i ? " 0" : "0";
+          for (std::size_t i = 0; i < dem_section_columns().size(); ++i) sl.rows += i ? " 0" : "0";
           sl.rows += '\n';
         }
         sl.tally.add(r.status, r.status == Status::ok ? std::string()

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "tapdyn/core/table.hpp"
+#include "tapdyn/core/output_set.hpp"
 
 #include <fcntl.h>
 #include <linux/fs.h>
@@ -282,39 +283,25 @@ bool replace(const std::string& tmp, const std::string& path) {
 }
 }  // namespace
 
-void AtomicFile::finish() {
-  if (done_ || finished_ || discard_ || is_stdout()) return;
-  const bool ok = std::fflush(file_) == 0;
-  const int flush_errno = errno;
-  const int close_rc = std::fclose(file_);
-  const std::string reason = std::strerror(ok ? errno : flush_errno);
-  file_ = nullptr;
-  finished_ = true;
-  if (!ok || close_rc != 0) {
-    discard();
-    throw IoError("cannot finish output file '" + path_ + "': " + reason);
-  }
-}
-
 void AtomicFile::commit() {
   if (done_) return;
+  done_ = true;
   if (discard_) {
-    done_ = true;
     std::fclose(file_);
     file_ = nullptr;
     return;
   }
   if (is_stdout()) {
-    done_ = true;
     std::fflush(stdout);
     return;
   }
   // No fsync: the rename alone makes FILE appear whole or not at all to every reader, and
   // an interrupted or failed run leaves no FILE. Without it a power loss can leave FILE
   // empty or partial; an fsync would prevent that for ~35 ms per 13 MB (docs/performance.md).
-  finish();
-  done_ = true;
-  const bool replaced = replace(tmp_, path_);
+  const bool ok = std::fflush(file_) == 0;
+  const int close_rc = std::fclose(file_);
+  file_ = nullptr;
+  const bool replaced = ok && close_rc == 0 && replace(tmp_, path_);
   const std::string reason = std::strerror(errno);
   unregister_temporary(tmp_.c_str());
   if (!replaced) {
@@ -324,148 +311,17 @@ void AtomicFile::commit() {
 }
 
 void AtomicFile::discard() {
-  const bool was_done = done_;
   done_ = true;
-  if (is_stdout()) return;
+  if (is_stdout() || !file_) return;
   if (discard_) {
-    if (file_) std::fclose(file_);
-    file_ = nullptr;
-    return;
-  }
-  if (file_) {
     std::fclose(file_);
     file_ = nullptr;
-  } else if (!finished_ || was_done) {
-    return;  // nothing open: committed, or already discarded
-  }
-  std::remove(tmp_.c_str());
-  unregister_temporary(tmp_.c_str());
-}
-
-namespace {
-/// One file of an OutputSet put in place, and how to undo it.
-struct Placed {
-  std::string tmp, path, backup;  ///< backup: the old file moved aside (no RENAME_EXCHANGE)
-  bool exchanged = false;         ///< the old file is now under `tmp`
-};
-
-bool place(const std::string& tmp, const std::string& path, Placed& p) {
-  namespace fs = std::filesystem;
-  p.tmp = tmp;
-  p.path = path;
-  std::error_code ec;
-  const auto st = fs::symlink_status(path, ec);
-  if (fs::is_directory(st)) {
-    errno = EISDIR;
-    return false;
-  }
-  if (!fs::exists(st)) return std::rename(tmp.c_str(), path.c_str()) == 0;
-  if (::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, path.c_str(), RENAME_EXCHANGE) == 0) {
-    p.exchanged = true;
-    return true;
-  }
-  // No exchange on this filesystem: the old file moves aside first, so that it can come back.
-  p.backup = tmp + ".old";
-  if (std::rename(path.c_str(), p.backup.c_str()) != 0) {
-    p.backup.clear();
-    return false;
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) == 0) return true;
-  const int saved = errno;
-  std::rename(p.backup.c_str(), path.c_str());
-  p.backup.clear();
-  errno = saved;
-  return false;
-}
-
-/// Puts the previous file back (or removes the new one if there was none); the new one returns to `tmp`.
-void undo(const Placed& p) {
-  if (p.exchanged) {
-    ::renameat2(AT_FDCWD, p.tmp.c_str(), AT_FDCWD, p.path.c_str(), RENAME_EXCHANGE);
     return;
   }
-  std::rename(p.path.c_str(), p.tmp.c_str());
-  if (!p.backup.empty()) std::rename(p.backup.c_str(), p.path.c_str());
-}
-
-/// Blocks the signals of install_signal_cleanup() for its lifetime (pending ones arrive after).
-class BlockCleanupSignals {
- public:
-  BlockCleanupSignals() {
-    sigset_t set;
-    sigemptyset(&set);
-    for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&set, sig);
-    ::pthread_sigmask(SIG_BLOCK, &set, &old_);
-  }
-  ~BlockCleanupSignals() { ::pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
-  BlockCleanupSignals(const BlockCleanupSignals&) = delete;
-  BlockCleanupSignals& operator=(const BlockCleanupSignals&) = delete;
-
- private:
-  sigset_t old_;
-};
-}  // namespace
-
-OutputSet::OutputSet(std::string dir, std::vector<std::string> family) : dir_(std::move(dir)), family_(std::move(family)) {}
-
-OutputSet::~OutputSet() = default;  // the AtomicFiles remove their temporaries
-
-std::string OutputSet::path(const std::string& name) const { return (std::filesystem::path(dir_) / name).string(); }
-
-AtomicFile& OutputSet::open(const std::string& name) {
-  TAPDYN_ASSERT(std::find(family_.begin(), family_.end(), name) != family_.end());
-  for (const auto& f : files_) TAPDYN_ASSERT(f.first != name);
-  files_.emplace_back(name, std::make_unique<AtomicFile>(path(name)));
-  return *files_.back().second;
-}
-
-void OutputSet::write_table(const std::string& name, const Provenance& p, const std::vector<std::string>& columns,
-                            const std::string& body) {
-  AtomicFile& f = open(name);
-  f.write(table_header(p, columns));
-  f.write(body);
-}
-
-std::vector<std::string> OutputSet::paths() const {
-  std::vector<std::string> v;
-  for (const auto& f : files_) v.push_back(f.second->path());
-  return v;
-}
-
-void OutputSet::commit() {
-  // 1. Every temporary complete (a full disk fails here, before anything is renamed).
-  for (auto& f : files_) f.second->finish();
-  // 2. The renames, not to be split by an interrupt; a failed one undoes those before it.
-  const BlockCleanupSignals blocked;
-  std::vector<Placed> placed;
-  for (auto& f : files_) {
-    Placed p;
-    if (place(f.second->tmp_, f.second->path_, p)) {
-      placed.push_back(p);
-      continue;
-    }
-    const std::string reason = std::strerror(errno);
-    for (auto it = placed.rbegin(); it != placed.rend(); ++it) undo(*it);
-    for (auto& g : files_) g.second->discard();  // the new files, back under their temporaries
-    throw IoError("cannot finish output file '" + f.second->path_ + "': " + reason +
-                  "; none of this run's files in '" + dir_ + "' was replaced");
-  }
-  for (std::size_t i = 0; i < placed.size(); ++i) {
-    if (placed[i].exchanged) std::remove(placed[i].tmp.c_str());  // the old file
-    if (!placed[i].backup.empty()) std::remove(placed[i].backup.c_str());
-    unregister_temporary(files_[i].second->tmp_.c_str());
-    files_[i].second->done_ = true;
-  }
-  // 3. The family's files that this run did not write are an earlier run's: removed.
-  for (const auto& name : family_) {
-    if (std::any_of(files_.begin(), files_.end(), [&](const auto& f) { return f.first == name; })) continue;
-    const std::string stale = path(name);
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(std::filesystem::symlink_status(stale, ec))) continue;
-    if (!std::filesystem::remove(stale, ec) && ec)
-      throw IoError("wrote the files of this run into '" + dir_ + "' but cannot remove the earlier run's '" + stale +
-                    "': " + ec.message());
-  }
+  std::fclose(file_);
+  file_ = nullptr;
+  std::remove(tmp_.c_str());
+  unregister_temporary(tmp_.c_str());
 }
 
 void check_writable(const std::string& path, std::string_view what) {
@@ -590,6 +446,196 @@ std::vector<std::vector<double>> read_table_rows(const std::string& path) {
     rows.push_back(std::move(row));
   }
   return rows;
+}
+
+
+// ---- OutputSet ----------------------------------------------------------------------------
+
+/// One file of a set: its temporary, open until finish().
+struct OutputSet::File {
+  std::string name, path, tmp;
+  std::FILE* file = nullptr;
+  std::unique_ptr<char[]> buffer;
+  std::string backup;      ///< the old file moved aside during the renames (no RENAME_EXCHANGE)
+  bool exchanged = false;  ///< the renames swapped it with the old file, now under `tmp`
+  bool placed = false;
+};
+
+namespace {
+
+/// Puts the finished temporary of `f` in place, keeping the old file so it can come back.
+bool place(OutputSet::File& f) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const auto st = fs::symlink_status(f.path, ec);
+  if (fs::is_directory(st)) {
+    errno = EISDIR;
+    return false;
+  }
+  if (!fs::exists(st)) return f.placed = std::rename(f.tmp.c_str(), f.path.c_str()) == 0;
+  if (::renameat2(AT_FDCWD, f.tmp.c_str(), AT_FDCWD, f.path.c_str(), RENAME_EXCHANGE) == 0)
+    return f.placed = f.exchanged = true;
+  // No exchange on this filesystem: the old file moves aside first, so that it can come back.
+  const std::string aside = f.tmp + ".old";
+  if (std::rename(f.path.c_str(), aside.c_str()) != 0) return false;
+  if (std::rename(f.tmp.c_str(), f.path.c_str()) == 0) {
+    f.backup = aside;
+    return f.placed = true;
+  }
+  const int saved = errno;
+  std::rename(aside.c_str(), f.path.c_str());
+  errno = saved;
+  return false;
+}
+
+/// Puts the previous file back (or takes the new one away if there was none); the new one
+/// returns to its temporary.
+void undo(OutputSet::File& f) {
+  if (f.exchanged) {
+    ::renameat2(AT_FDCWD, f.tmp.c_str(), AT_FDCWD, f.path.c_str(), RENAME_EXCHANGE);
+  } else {
+    std::rename(f.path.c_str(), f.tmp.c_str());
+    if (!f.backup.empty()) std::rename(f.backup.c_str(), f.path.c_str());
+  }
+  f.placed = f.exchanged = false;
+  f.backup.clear();
+}
+
+/// Blocks the signals of install_signal_cleanup() for its lifetime (pending ones arrive after).
+class BlockCleanupSignals {
+ public:
+  BlockCleanupSignals() {
+    sigset_t set;
+    sigemptyset(&set);
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) sigaddset(&set, sig);
+    ::pthread_sigmask(SIG_BLOCK, &set, &old_);
+  }
+  ~BlockCleanupSignals() { ::pthread_sigmask(SIG_SETMASK, &old_, nullptr); }
+  BlockCleanupSignals(const BlockCleanupSignals&) = delete;
+  BlockCleanupSignals& operator=(const BlockCleanupSignals&) = delete;
+
+ private:
+  sigset_t old_;
+};
+
+}  // namespace
+
+OutputSet::OutputSet(std::string dir, std::vector<std::string> family) : dir_(std::move(dir)), family_(std::move(family)) {}
+
+OutputSet::~OutputSet() {
+  if (!done_) discard();
+}
+
+std::string OutputSet::path(const std::string& name) const { return (std::filesystem::path(dir_) / name).string(); }
+
+void OutputSet::write(const std::string& name, std::string_view bytes) {
+  TAPDYN_ASSERT(!done_ && std::find(family_.begin(), family_.end(), name) != family_.end());
+  auto it = std::find_if(files_.begin(), files_.end(), [&](const auto& f) { return f->name == name; });
+  if (it == files_.end()) {
+    auto f = std::make_unique<File>();
+    f->name = name;
+    f->path = path(name);
+    // The checks and the temporary of AtomicFile (a device in the way is refused; a temporary
+    // left by a killed run is removed).
+    check_regular_output(f->path, "output file");
+    remove_stale_temporaries(f->path);
+    f->tmp = f->path + ".tmp." + std::to_string(::getpid());
+    constexpr std::size_t buffer_size = std::size_t{1} << 20;
+    f->buffer = std::make_unique_for_overwrite<char[]>(buffer_size);
+    f->file = std::fopen(f->tmp.c_str(), "wb");
+    if (!f->file) {
+      const std::string reason = std::strerror(errno);
+      discard();
+      throw IoError("cannot write output file '" + f->path + "': " + reason);
+    }
+    register_temporary(f->tmp.c_str());
+    std::setvbuf(f->file, f->buffer.get(), _IOFBF, buffer_size);
+    files_.push_back(std::move(f));
+    it = files_.end() - 1;
+  }
+  File& f = **it;
+  TAPDYN_ASSERT(f.file != nullptr);
+  if (std::fwrite(bytes.data(), 1, bytes.size(), f.file) != bytes.size()) {
+    const std::string reason = std::strerror(errno);
+    discard();
+    throw IoError("write to '" + f.path + "' failed: " + reason);
+  }
+}
+
+void OutputSet::write_table(const std::string& name, const Provenance& p, const std::vector<std::string>& columns,
+                            const std::string& body) {
+  write(name, table_header(p, columns));
+  write(name, body);
+}
+
+void OutputSet::finish() {
+  for (auto& f : files_) {
+    if (!f->file) continue;
+    const bool ok = std::fflush(f->file) == 0;
+    const int flush_errno = errno;
+    const int close_rc = std::fclose(f->file);
+    const std::string reason = std::strerror(ok ? errno : flush_errno);
+    f->file = nullptr;
+    if (!ok || close_rc != 0) {
+      discard();
+      throw IoError("cannot finish output file '" + f->path + "': " + reason);
+    }
+  }
+}
+
+void OutputSet::discard() {
+  done_ = true;
+  for (auto& f : files_) {
+    if (f->file) std::fclose(f->file);
+    f->file = nullptr;
+    std::remove(f->tmp.c_str());
+    unregister_temporary(f->tmp.c_str());
+  }
+}
+
+void OutputSet::commit() {
+  TAPDYN_ASSERT(!done_);
+  // 1. Every temporary complete (a full disk fails here, before anything is renamed).
+  finish();
+  // 2. The renames, not to be split by an interrupt; a failed one undoes those before it.
+  const BlockCleanupSignals blocked;
+  for (auto& f : files_) {
+    if (place(*f)) continue;
+    const std::string reason = std::strerror(errno);
+    for (auto& g : files_)
+      if (g->placed) undo(*g);
+    discard();
+    throw IoError("cannot finish output file '" + f->path + "': " + reason + "; none of this run's files in '" + dir_ +
+                  "' was replaced");
+  }
+  done_ = true;
+  for (auto& f : files_) {
+    if (f->exchanged) std::remove(f->tmp.c_str());  // the old file
+    if (!f->backup.empty()) std::remove(f->backup.c_str());
+    unregister_temporary(f->tmp.c_str());
+  }
+  // 3. The family's files that this run did not write are an earlier run's: removed.
+  for (const auto& name : family_) {
+    if (std::any_of(files_.begin(), files_.end(), [&](const auto& f) { return f->name == name; })) continue;
+    const std::string stale = path(name);
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(std::filesystem::symlink_status(stale, ec))) continue;
+    if (!std::filesystem::remove(stale, ec) && ec)
+      throw IoError("wrote the files of this run into '" + dir_ + "' but cannot remove the earlier run's '" + stale +
+                    "': " + ec.message());
+  }
+}
+
+std::vector<std::string> OutputSet::paths() const {
+  std::vector<std::string> v;
+  for (const auto& f : files_) v.push_back(f->path);
+  return v;
+}
+
+std::vector<std::string> OutputSet::temporaries() const {
+  std::vector<std::string> v;
+  for (const auto& f : files_) v.push_back(f->tmp);
+  return v;
 }
 
 }  // namespace tapdyn

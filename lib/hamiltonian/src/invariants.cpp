@@ -88,19 +88,4 @@ InvariantSummary summarise(const RunOutput& o, const InvariantErrors& e, double 
   return s;
 }
 
-// (the report is text for the terminal; the table is written by output.cpp)
-std::string invariant_report(const RunOutput& o, const InvariantSummary& s, double tolerance) {
-  std::string r;
-  r += "system " + o.config.system + ", scheme " + o.config.scheme + " (order " + std::to_string(o.order) +
-       (o.symplectic ? ", symplectic" : ", not symplectic") + "), status " + std::string(to_string(o.result.status)) + "\n";
-  if (!o.result.message.empty()) r += "message: " + o.result.message + "\n";
-  r += "max |dH/H| over [0, T]:   " + format_double(s.max_energy_T) + "\n";
-  r += "max |dH/H| over [0, 10T]: " + format_double(s.max_energy_10T) + " (ratio " + format_double(s.ratio) + ")\n";
-  r += "secular slope of dH/H:    " + format_double(s.slope) + " per time unit\n";
-  if (o.conserved.linear) r += "max linear impulse error: " + format_double(s.max_linear) + "\n";
-  if (o.conserved.angular) r += "max angular impulse error: " + format_double(s.max_angular) + "\n";
-  r += std::string(s.pass ? "PASS" : "FAIL") + " (tolerance " + format_double(tolerance) + ")\n";
-  return r;
-}
-
 }  // namespace tapdyn::hamiltonian

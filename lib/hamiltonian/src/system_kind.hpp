@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// Shared by the Hamiltonian run, invariant and output files: the kind of a built system.
+// Shared by the Hamiltonian run and invariant files: the kind of a built system.
 #include <type_traits>
 #include <variant>
 
@@ -15,11 +15,7 @@ constexpr std::size_t index_of() {
   else return index_of<T, I + 1>();
 }
 
-inline bool is_magnets(const System& s) { return std::holds_alternative<PointMagnets>(s); }
-/// Coordinates per particle position: n for magnets, 2 for (BEC) vortices in the plane.
-inline int space_dimension(const System& s) {
-  if (const auto* m = std::get_if<PointMagnets>(&s)) return m->space_dimension;
-  return 2;
-}
+using hamiltonian::is_magnets;  // run.hpp
+using hamiltonian::space_dimension;
 
 }  // namespace tapdyn::hamiltonian::detail

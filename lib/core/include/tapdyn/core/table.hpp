@@ -40,8 +40,6 @@ std::string shell_join(const std::vector<std::string>& args);
 /// are outputs: an existing device, pipe or socket is refused. Temporaries are removed by
 /// discard(), the destructor, and on SIGINT/SIGTERM/SIGHUP once install_signal_cleanup() ran;
 /// one left by a killed process (SIGKILL) is removed by the next AtomicFile for the same path.
-class OutputSet;
-
 class AtomicFile {
  public:
   explicit AtomicFile(std::string path);
@@ -55,12 +53,6 @@ class AtomicFile {
   void write(std::string_view bytes);
   /// Flushes, closes and renames onto the final path. Throws IoError on failure.
   void commit();
-  /// Flushes and closes the temporary without renaming it (the first half of commit(), where a
-  /// full disk shows): throws IoError and removes the temporary on failure. The temporary stays
-  /// registered for the signal cleanup until commit() or discard(). Used by OutputSet.
-  void finish();
-  /// The temporary's path (empty for "-" and Discard).
-  const std::string& temporary() const { return tmp_; }
   /// Removes the temporary (also done by the destructor when not committed).
   void discard();
   const std::string& path() const { return path_; }
@@ -73,56 +65,16 @@ class AtomicFile {
   void finish_digest();
 
  private:
-  friend class OutputSet;  // puts finished temporaries in place as a set
   std::string path_;
   std::string tmp_;
   std::FILE* file_ = nullptr;
   std::unique_ptr<char[]> buffer_;  ///< stdio buffer of the temporary (glibc ignores a size without one)
   bool done_ = false;
-  bool finished_ = false;        ///< finish() ran: the temporary is complete and closed
   bool discard_ = false;         ///< AtomicFile(Discard): writes go to /dev/null, commit does nothing
   bool digest_ = false;          ///< counting rows and hashing (start_digest)
   bool line_has_text_ = false;   ///< the current line has a character other than '\n'
   long long digest_rows_ = 0;
   std::uint64_t digest_hash_ = 0;
-};
-
-/// The files of one run in one directory, committed as a set (docs/cli.md, "Output files"): every
-/// file is written to its AtomicFile temporary, and only when all of them are complete (flushed
-/// and closed, which is where a full disk shows) are they renamed into place, with the signals
-/// of install_signal_cleanup() blocked so that an interrupt cannot split the renames. If a rename
-/// fails, the ones already made are undone: the directory holds the whole previous set or the
-/// whole new one. After the renames, every file of the run kind's `family` that this run did not
-/// write is removed, so no stale file of an earlier run (e.g. a trajectories.dat that `--set
-/// write_trajectories=false` no longer writes) stands beside the new ones. The temporaries are
-/// removed by the destructor (a run that fails or throws before commit), and on a signal.
-class OutputSet {
- public:
-  /// `dir` must exist. `family`: the names (no directories) a run of this kind can write,
-  /// data files and pictures; open() accepts only these.
-  OutputSet(std::string dir, std::vector<std::string> family);
-  OutputSet(const OutputSet&) = delete;
-  OutputSet& operator=(const OutputSet&) = delete;
-  ~OutputSet();
-
-  /// Opens the temporary of file `name` (one of the family, not yet opened) and returns it; its
-  /// final path is path(name). Throws IoError if it cannot be created.
-  AtomicFile& open(const std::string& name);
-  /// open(name), then the header and `body` (whole lines).
-  void write_table(const std::string& name, const Provenance& p, const std::vector<std::string>& columns,
-                   const std::string& body);
-  /// Finishes every file, renames them all into place and removes the family's stale files.
-  /// Throws IoError (nothing renamed, or every rename undone) on failure.
-  void commit();
-  /// dir/name.
-  std::string path(const std::string& name) const;
-  /// The final paths of the opened files, in the order opened.
-  std::vector<std::string> paths() const;
-
- private:
-  std::string dir_;
-  std::vector<std::string> family_;
-  std::vector<std::pair<std::string, std::unique_ptr<AtomicFile>>> files_;
 };
 
 /// Installs handlers for SIGINT, SIGTERM and SIGHUP that remove the temporaries of every live

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// Runs behind `tapdyn hamiltonian` and `tapdyn invariants`: a system and a scheme chosen by
-/// name, built-in or TOML initial data, trajectory and invariant-error tables, pictures.
+/// name, built-in or TOML initial data, the trajectory and its invariant errors.
 #include <cstdint>
 #include <optional>
 #include <set>
@@ -9,7 +9,6 @@
 #include <string_view>
 #include <vector>
 
-#include "tapdyn/core/table.hpp"
 #include "tapdyn/hamiltonian/integrate.hpp"
 #include "tapdyn/hamiltonian/schemes.hpp"
 
@@ -54,6 +53,14 @@ void visit_fields(RunConfig& c, V&& v) {
 /// of one key, whether it came from a flag or a case file.
 std::optional<std::string> setting_error(std::string_view key, const RunConfig& c);
 
+/// True for point magnets (positions and velocities in n dimensions; the others are planar).
+inline bool is_magnets(const System& s) { return std::holds_alternative<PointMagnets>(s); }
+/// Coordinates per particle position: n for magnets, 2 for (BEC) vortices in the plane.
+inline int space_dimension(const System& s) {
+  if (const auto* m = std::get_if<PointMagnets>(&s)) return m->space_dimension;
+  return 2;
+}
+
 /// A finished run: the trajectory and what it was run with.
 struct RunOutput {
   RunConfig config;            ///< after defaults and the case file were applied
@@ -74,9 +81,6 @@ RunConfig resolve(const RunConfig& c);
 /// Integrates; the status of the result says whether it worked (never throws on numerical failure).
 RunOutput run(const RunConfig& resolved);
 
-/// Trajectory table: t, H, the impulses, then the state (column names in the header).
-void write_trajectory(const RunOutput& out, Provenance p, AtomicFile& file);
-
 /// Relative errors of the invariants: |H − H0|/|H0| (absolute if H0 = 0); impulses relative to
 /// the sum of the absolute contributions at t = 0 (Σ|γ_k||z_k| for the linear, Σ|γ_k||z_k|² for
 /// the angular impulse), so an impulse that vanishes has a meaningful scale.
@@ -96,15 +100,6 @@ struct InvariantSummary {
   bool pass = false;             ///< every conserved invariant's max error over [0, 10T] ≤ tolerance
 };
 InvariantSummary summarise(const RunOutput& out, const InvariantErrors& e, double tolerance);
-void write_invariant_errors(const RunOutput& out, const InvariantErrors& e, const InvariantSummary& s,
-                            Provenance p, AtomicFile& file);
-/// Human-readable summary ending in "PASS" or "FAIL" lines.
-std::string invariant_report(const RunOutput& out, const InvariantSummary& s, double tolerance);
-
-/// Pictures: trajectories in the plane and the invariant errors on a log scale, from a
-/// trajectory file written by write_trajectory.
-void plot_trajectory(const std::string& data, const std::string& png, const RunOutput& out);
-/// The relative errors on a log scale, from a file written by write_invariant_errors.
-void plot_invariant_errors(const std::string& data, const std::string& png, const RunOutput& out);
+/// (The tables, the report and the pictures of these results: lib/app, tapdyn/app/hamiltonian.hpp.)
 
 }  // namespace tapdyn::hamiltonian

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// tapdyn::bsr::compare on a tiny case: S(t) against an independent recomputation from the written
+// tapdyn::app::compare on a tiny case: S(t) against an independent recomputation from the written
 // files, and the m0 fit is a real minimum.
 #include <algorithm>
 #include <cmath>
@@ -9,11 +9,11 @@
 #include <unistd.h>
 
 #include "support/catch.hpp"
-#include "tapdyn/bsr/compare.hpp"
+#include "tapdyn/app/compare.hpp"
 #include "tapdyn/core/error.hpp"
 
 using namespace tapdyn;
-using namespace tapdyn::bsr;
+using namespace tapdyn::app;
 using Catch::Matchers::Contains;
 
 namespace {
@@ -30,8 +30,8 @@ tapdyn::dem::DemCase tiny_case() {
   c.output_interval = 1e-3;
   return c;
 }
-CaseOptions tiny_options() {
-  CaseOptions o;
+BsrCaseOptions tiny_options() {
+  BsrCaseOptions o;
   o.cells_per_radius = 2;
   o.height = 2.0;
   return o;
@@ -62,7 +62,11 @@ TEST_CASE("compare: S(t) equals an independent recomputation from the two writte
   const auto dir = std::filesystem::temp_directory_path() / ("tapdyn_compare_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   tapdyn::Provenance p{"compare-test", "test", {}, {}};
-  write_comparison(c, r, p, dir.string());
+  {
+    OutputSet set(dir.string(), comparison_files());
+    write_comparison(c, r, p, set);
+    set.commit();
+  }
   const auto dem = read_rows(dir / "dem_trajectories.dat"), bsr = read_rows(dir / "bsr_markers.dat"),
              sep = read_rows(dir / "separation.dat");
   std::filesystem::remove_all(dir);
@@ -100,7 +104,7 @@ TEST_CASE("compare: the fitted m0 is a real minimum of the misfit", "[physics]")
   f.low = 0.3;
   f.high = 3.0;
   f.scan_points = 9;
-  CaseOptions o = tiny_options();
+  BsrCaseOptions o = tiny_options();
   o.relax = false;
   const Comparison r = compare(c, o, f);
   INFO(r.fit.message);

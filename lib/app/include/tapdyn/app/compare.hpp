@@ -1,16 +1,17 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-/// BSR against DEM on one case (paper Sec. 4.1, Figs. 4–6): trajectories, the maximum separation
+/// `tapdyn compare`: BSR against DEM on one case (paper Sec. 4.1, Figs. 4–6): trajectories, the maximum separation
 /// S(t) = max_i |ỹ_i(t) − ŷ_i(t)| of eq. (10), normalised kinetic energies KE/KE_max, and a fit of
 /// m0 by Brent's method (GSL) on ln m0. Definitions: docs/bsr.md, section 5.
 #include <string>
 #include <vector>
 
-#include "tapdyn/bsr/output.hpp"
+#include "tapdyn/app/bsr_run.hpp"
+#include "tapdyn/app/report.hpp"
 #include "tapdyn/dem/case.hpp"
 #include "tapdyn/dem/run.hpp"
 
-namespace tapdyn::bsr {
+namespace tapdyn::app {
 
 /// The fit of m0.
 struct FitOptions {
@@ -31,8 +32,8 @@ struct FitResult {
 
 /// The comparison of one case.
 struct Comparison {
-  CaseSetup setup;                 ///< the BSR run (with the fitted m0 if fitted)
-  RunResult bsr;
+  BsrCaseSetup setup;              ///< the BSR run (with the fitted m0 if fitted)
+  bsr::RunResult bsr;
   dem::RunResult dem;
   std::vector<double> times;       ///< common output times (s)
   std::vector<double> separation;  ///< S(t) (cm)
@@ -53,22 +54,35 @@ void separation(const std::vector<double>& times, const std::vector<double>& dem
                 long long n, double diameter, Comparison& c);
 /// The trajectory misfit of the BSR at m0 against a DEM run (d units, as Comparison::misfit); a BSR
 /// run that fails counts only up to its failure plus a penalty of 10 d per missing record.
-double misfit_at(const dem::DemCase& c, const CaseOptions& o, const dem::RunResult& dem_run, double m0);
+double misfit_at(const dem::DemCase& c, const BsrCaseOptions& o, const dem::RunResult& dem_run, double m0);
 
 /// Runs the DEM and the BSR on the case (the BSR sampled at the DEM's output times), optionally
-/// fitting m0 first. When fitting with CaseOptions::height = 0 the grid top is N d/√low + 2 cm, room
+/// fitting m0 first. When fitting with BsrCaseOptions::height = 0 the grid top is N d/√low + 2 cm, room
 /// for the tallest hydrostatic column of the bracket; an m0 whose column does not relax counts as a
 /// misfit of 10 d. If the DEM run fails numerically (Comparison::dem.status != ok) nothing else is
 /// computed. Throws InvalidArgument for bad settings or a case the BSR does not support.
-Comparison compare(const dem::DemCase& c, const CaseOptions& o, const FitOptions& fit);
+Comparison compare(const dem::DemCase& c, const BsrCaseOptions& o, const FitOptions& fit);
 
-/// Writes separation.dat, ke.dat, summary.dat (and fit.dat when fitted) into `dir`, plus the DEM
+/// Every file `tapdyn compare` can write into its directory, data and pictures (the OutputSet family).
+const std::vector<std::string>& comparison_files();
+/// Opens separation.dat, ke.dat, summary.dat (and fit.dat when fitted) in `set`, plus the DEM
 /// trajectories (dem_trajectories.dat: t, y_1..y_N) and the BSR markers (bsr_markers.dat: t,
-/// floor_y, y_1..y_N). Returns the paths.
-std::vector<std::string> write_comparison(const dem::DemCase& c, const Comparison& r, const Provenance& base,
-                                          const std::string& dir);
+/// floor_y, y_1..y_N).
+void write_comparison(const dem::DemCase& c, const Comparison& r, const Provenance& base, OutputSet& set);
 /// compare_trajectories.png (trajectories, S/d beneath) and compare_ke.png (KE/KE_max of both).
 std::vector<std::string> plot_comparison(const dem::DemCase& c, const Comparison& r, const std::string& dir);
-std::string summary(const Comparison& r);
+std::string comparison_summary(const Comparison& r);
 
-}  // namespace tapdyn::bsr
+struct CompareOptions {
+  CaseSource source;
+  BsrCaseOptions options;
+  FitOptions fit;
+  std::string dir;            ///< output directory, created after the DEM run worked
+  bool plot = false;          ///< also draw the pictures (gnuplot checked before the runs)
+  std::string command_line;   ///< for the provenance
+};
+/// `tapdyn compare`: runs both and writes the files as one set (nothing if the DEM run fails; the
+/// records up to a BSR failure otherwise). Bad input throws before the runs.
+RunReport run_compare(const CompareOptions& o);
+
+}  // namespace tapdyn::app

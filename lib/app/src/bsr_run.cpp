@@ -1,23 +1,26 @@
 // SPDX-License-Identifier: MIT
-#include "tapdyn/bsr/output.hpp"
+// `tapdyn bsr`: a DEM case as a BSR run (either scheme), its data files, summary and backend.
+#include "tapdyn/app/bsr_run.hpp"
 
 #include <cmath>
+#include <filesystem>
 
+#include "rows.hpp"
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/number.hpp"
 
-namespace tapdyn::bsr {
+namespace tapdyn::app {
 
-CaseSetup build(const dem::DemCase& c, const CaseOptions& o) {
+BsrCaseSetup build_bsr_case(const dem::DemCase& c, const BsrCaseOptions& o) {
   const dem::DemSetup d = dem::build(c);  // the DEM's validation of every key
   if (c.initial_gap != 0.0)
     throw InvalidArgument("initial_gap = " + format_double(c.initial_gap) +
                           "; the BSR model starts from a packed column at rest: must be 0");
-  CaseSetup s;
+  BsrCaseSetup s;
   s.scheme = o.scheme;
   s.m0_given = o.m0 > 0.0;
   s.n_spheres = c.n_spheres;
-  BsrParams& p = s.params;
+  bsr::BsrParams& p = s.params;
   p.diameter = c.diameter;
   p.density = c.density;
   p.k1 = c.k1;
@@ -29,17 +32,17 @@ CaseSetup build(const dem::DemCase& c, const CaseOptions& o) {
   if (!(o.height >= 0.0 && std::isfinite(o.height)))
     throw InvalidArgument("height = " + format_double(o.height) + "; must be a finite value >= 0 (0: N d + 2 cm)");
   p.height = o.height > 0.0 ? o.height : static_cast<double>(c.n_spheres) * c.diameter + 2.0;
-  p.m0 = o.m0 > 0.0 ? o.m0 : hydrostatic_m0(p, c.n_spheres);
+  p.m0 = o.m0 > 0.0 ? o.m0 : bsr::hydrostatic_m0(p, c.n_spheres);
   if (o.m0 < 0.0) throw InvalidArgument("m0 = " + format_double(o.m0) + "; must be >= 0 (0: hydrostatic)");
   s.options.duration = c.duration;
   s.options.output_interval = c.output_interval;
   // Courant 0: the scheme's default (Eulerian 0.5; Lagrangian 0.25, docs/bsr.md: at 0.5 a column
   // bouncing on a stiff wall gained energy through the contact switching).
-  s.options.courant = o.courant > 0.0 ? o.courant : (o.scheme == Scheme::lagrangian ? 0.25 : 0.5);
+  s.options.courant = o.courant > 0.0 ? o.courant : (o.scheme == BsrScheme::lagrangian ? 0.25 : 0.5);
   if (o.courant < 0.0) throw InvalidArgument("courant = " + format_double(o.courant) + "; must be in (0, 1] (0: the scheme's default)");
-  validate(s.options);
-  if (o.scheme == Scheme::lagrangian) {
-    lagrangian::Params& l = s.lparams;
+  bsr::validate(s.options);
+  if (o.scheme == BsrScheme::lagrangian) {
+    bsr::lagrangian::Params& l = s.lparams;
     l.n_spheres = c.n_spheres;
     l.diameter = c.diameter;
     l.density = c.density;
@@ -50,21 +53,21 @@ CaseSetup build(const dem::DemCase& c, const CaseOptions& o) {
     l.cells_per_sphere = o.cells_per_sphere;
     l.dissipation_velocity = o.dissipation_velocity;
     l.floor_motion = d.params.floor;
-    l.m0 = o.m0 > 0.0 ? o.m0 : (o.closure == lagrangian::Closure::kernel ? lagrangian::hydrostatic_m0(l) : 1.0);
-    lagrangian::validate(l);
+    l.m0 = o.m0 > 0.0 ? o.m0 : (o.closure == bsr::lagrangian::Closure::kernel ? bsr::lagrangian::hydrostatic_m0(l) : 1.0);
+    bsr::lagrangian::validate(l);
     p.m0 = l.m0;
-    s.linitial = lagrangian::initial_state(l);
-    if (o.closure == lagrangian::Closure::kernel && o.relax) {
-      s.lrelax = lagrangian::relax(l, s.linitial);
+    s.linitial = bsr::lagrangian::initial_state(l);
+    if (o.closure == bsr::lagrangian::Closure::kernel && o.relax) {
+      s.lrelax = bsr::lagrangian::relax(l, s.linitial);
       if (s.lrelax.status == Status::non_finite)
         throw InvalidArgument("m0 = " + format_double(l.m0) + ": the static column does not relax; choose another m0");
       s.linitial = s.lrelax.state;
     }
     return s;
   }
-  s.initial = initial_state(p, c.n_spheres);
+  s.initial = bsr::initial_state(p, c.n_spheres);
   if (o.relax) {
-    s.relaxation = relax_column(p, s.initial, RelaxOptions{});
+    s.relaxation = bsr::relax_column(p, s.initial, bsr::RelaxOptions{});
     if (s.relaxation.status == Status::non_finite)
       throw InvalidArgument("m0 = " + format_double(p.m0) + ": the static column does not relax (non-finite at t = " +
                             format_double(s.relaxation.time) + " s); choose another m0");
@@ -73,21 +76,21 @@ CaseSetup build(const dem::DemCase& c, const CaseOptions& o) {
   return s;
 }
 
-std::string to_string(Scheme s) { return s == Scheme::lagrangian ? "lagrangian" : "eulerian"; }
-Scheme parse_scheme(const std::string& text, const std::string& what) {
-  if (text == "lagrangian") return Scheme::lagrangian;
-  if (text == "eulerian") return Scheme::eulerian;
+std::string to_string(BsrScheme s) { return s == BsrScheme::lagrangian ? "lagrangian" : "eulerian"; }
+BsrScheme parse_bsr_scheme(const std::string& text, const std::string& what) {
+  if (text == "lagrangian") return BsrScheme::lagrangian;
+  if (text == "eulerian") return BsrScheme::eulerian;
   throw InvalidArgument(what + " = '" + text + "'; must be lagrangian or eulerian");
 }
 
-RunResult run_case(const CaseSetup& s, std::vector<lagrangian::TapEvents>* events) {
-  if (s.scheme == Scheme::eulerian) return run(s.params, s.initial, s.options);
-  lagrangian::RunOptions o;
+bsr::RunResult run_bsr_case(const BsrCaseSetup& s) {
+  if (s.scheme == BsrScheme::eulerian) return bsr::run(s.params, s.initial, s.options);
+  bsr::lagrangian::RunOptions o;
   o.duration = s.options.duration;
   o.output_interval = s.options.output_interval;
   o.courant = s.options.courant;
-  const lagrangian::RunResult l = lagrangian::run(s.lparams, s.linitial, o);
-  RunResult r;
+  const bsr::lagrangian::RunResult l = bsr::lagrangian::run(s.lparams, s.linitial, o);
+  bsr::RunResult r;
   r.status = l.status;
   r.message = l.message;
   r.steps = l.steps;
@@ -99,21 +102,14 @@ RunResult run_case(const CaseSetup& s, std::vector<lagrangian::TapEvents>* event
   r.ke = l.ke;
   r.mass.assign(l.times.size(), static_cast<double>(s.lparams.n_spheres));
   r.events = l.events;
-  if (events) *events = l.events;
   return r;
 }
 
-void describe(const dem::DemCase& c, const CaseSetup& s, const RunResult& r, Provenance& p) {
-  dem::DemCase copy = c;
-  dem::visit_fields(copy, [&p](std::string_view name, auto& ref, const char*) {
-    using T = std::decay_t<decltype(ref)>;
-    if constexpr (std::is_same_v<T, std::string>) p.add(std::string(name), ref);
-    else if constexpr (std::is_same_v<T, bool>) p.add(std::string(name), std::string(ref ? "true" : "false"));
-    else p.add(std::string(name), ref);
-  });
+void describe_bsr(const dem::DemCase& c, const BsrCaseSetup& s, const bsr::RunResult& r, Provenance& p) {
+  detail::describe_case(c, p);
   p.add("bsr.scheme", to_string(s.scheme));
-  if (s.scheme == Scheme::lagrangian) {
-    p.add("bsr.closure", lagrangian::to_string(s.lparams.closure));
+  if (s.scheme == BsrScheme::lagrangian) {
+    p.add("bsr.closure", bsr::lagrangian::to_string(s.lparams.closure));
     p.add("bsr.cells_per_sphere", s.lparams.cells_per_sphere);
     p.add("bsr.m0", s.lparams.m0);
     p.add("bsr.courant", s.options.courant);
@@ -153,95 +149,79 @@ void describe(const dem::DemCase& c, const CaseSetup& s, const RunResult& r, Pro
   p.note("SSP-RK3: C.-W. Shu and S. Osher, J. Comput. Phys. 77, 439 (1988)");
 }
 
-std::vector<std::string> write_outputs(const CaseSetup& s, const RunResult& r, const Provenance& base,
-                                       const std::string& dir) {
-  std::vector<std::string> out;
-  const std::size_t nt = r.times.size(), nk = static_cast<std::size_t>(s.n_spheres);
+const std::vector<std::string>& bsr_files() {
+  static const std::vector<std::string> names{"markers.dat", "energy.dat", "events.dat", "fields.dat"};
+  return names;
+}
+
+std::vector<std::string> marker_columns(long long n_spheres) {
+  std::vector<std::string> cols{"t", "floor_y"};
+  detail::numbered_columns(cols, "y_", static_cast<std::size_t>(n_spheres));
+  return cols;
+}
+
+std::string marker_rows(const bsr::RunResult& r, long long n_spheres) {
+  const auto nk = static_cast<std::size_t>(n_spheres);
+  std::string body;
+  for (std::size_t i = 0; i < r.times.size(); ++i) {
+    append_double(body, r.times[i]);
+    body += ' ';
+    append_double(body, r.floor_y[i]);
+    detail::append_values(body, &r.markers[i * nk], nk);
+    body += '\n';
+  }
+  return body;
+}
+
+void write_bsr_outputs(const BsrCaseSetup& s, const bsr::RunResult& r, const Provenance& base, OutputSet& set) {
+  const std::size_t nt = r.times.size();
   {
-    std::vector<std::string> cols{"t", "floor_y"};
-    for (std::size_t k = 1; k <= nk; ++k) cols.push_back("y_" + std::to_string(k));
-    std::string body;
-    for (std::size_t i = 0; i < nt; ++i) {
-      append_double(body, r.times[i]);
-      body += ' ';
-      append_double(body, r.floor_y[i]);
-      for (std::size_t k = 0; k < nk; ++k) {
-        body += ' ';
-        append_double(body, r.markers[i * nk + k]);
-      }
-      body += '\n';
-    }
     Provenance p = base;
     p.note("markers.dat: Lagrangian markers dy/dt = u started at the sphere centres, lab frame (cm)");
-    write_table(dir + "/markers.dat", p, cols, body);
-    out.push_back(dir + "/markers.dat");
+    set.write_table("markers.dat", p, marker_columns(s.n_spheres), marker_rows(r, s.n_spheres));
   }
   {
     std::string body;
-    for (std::size_t i = 0; i < nt; ++i) {
-      append_double(body, r.times[i]);
-      body += ' ';
-      append_double(body, r.ke[i]);
-      body += ' ';
-      append_double(body, r.mass[i]);
-      body += '\n';
-    }
+    for (std::size_t i = 0; i < nt; ++i) detail::append_row(body, {r.times[i], r.ke[i], r.mass[i]});
     Provenance p = base;
     p.note("energy.dat: lab kinetic energy (erg) and mass sum rho h (spheres)");
-    write_table(dir + "/energy.dat", p, {"t", "ke", "mass"}, body);
-    out.push_back(dir + "/energy.dat");
+    set.write_table("energy.dat", p, {"t", "ke", "mass"}, body);
   }
-  if (s.scheme == Scheme::lagrangian) {
+  if (s.scheme == BsrScheme::lagrangian) {
     std::string body;
-    for (const auto& e : r.events) {
-      for (double v : {static_cast<double>(e.tap), e.t_start, static_cast<double>(e.chatters), e.took_off ? 1.0 : 0.0, e.t_takeoff, e.y_takeoff, e.v_takeoff,
-                       e.reached_apex ? 1.0 : 0.0, e.t_apex, e.y_apex, e.landed ? 1.0 : 0.0, e.t_impact, e.y_impact,
-                       e.v_impact}) {
-        append_double(body, v);
-        body += ' ';
-      }
-      body.back() = '\n';
-    }
+    for (const auto& e : r.events)
+      detail::append_row(body, {static_cast<double>(e.tap), e.t_start, static_cast<double>(e.chatters), e.took_off ? 1.0 : 0.0,
+                                e.t_takeoff, e.y_takeoff, e.v_takeoff, e.reached_apex ? 1.0 : 0.0, e.t_apex, e.y_apex,
+                                e.landed ? 1.0 : 0.0, e.t_impact, e.y_impact, e.v_impact});
     Provenance p = base;
     p.note("events.dat: per tap, centre of mass at take-off (first zero floor force that lasts >= 5e-4 s, shorter "
            "separations are chatters), apex (highest point of that flight) and impact (first floor contact after "
            "it), the DEM's definitions; flags 1/0 say "
            "whether the event happened; t (s), y (cm, lab), v (cm/s); docs/bsr.md section 6");
-    write_table(dir + "/events.dat", p,
-                {"tap", "t_start", "chatters", "took_off", "t_takeoff", "y_takeoff", "v_takeoff", "reached_apex", "t_apex", "y_apex",
-                 "landed", "t_impact", "y_impact", "v_impact"},
-                body);
-    out.push_back(dir + "/events.dat");
+    set.write_table("events.dat", p,
+                    {"tap", "t_start", "chatters", "took_off", "t_takeoff", "y_takeoff", "v_takeoff", "reached_apex", "t_apex",
+                     "y_apex", "landed", "t_impact", "y_impact", "v_impact"},
+                    body);
   }
   if (!r.rho.empty()) {
     const auto nc = static_cast<std::size_t>(r.cells);
     std::string body;
     for (std::size_t i = 0; i < nt && (i + 1) * nc <= r.rho.size(); ++i) {
-      for (std::size_t c = 0; c < nc; ++c) {
-        append_double(body, r.times[i]);
-        body += ' ';
-        append_double(body, r.floor_y[i] + cell_centre(s.params, static_cast<long long>(c)));
-        body += ' ';
-        append_double(body, r.rho[i * nc + c]);
-        body += ' ';
-        append_double(body, r.u[i * nc + c]);
-        body += '\n';
-      }
+      for (std::size_t c = 0; c < nc; ++c)
+        detail::append_row(body, {r.times[i], r.floor_y[i] + bsr::cell_centre(s.params, static_cast<long long>(c)),
+                                  r.rho[i * nc + c], r.u[i * nc + c]});
       body += '\n';
     }
     Provenance p = base;
     p.note("fields.dat: one block per output time; y lab (cm), rho (spheres/cm), u lab (cm/s)");
-    write_table(dir + "/fields.dat", p, {"t", "y", "rho", "u"}, body);
-    out.push_back(dir + "/fields.dat");
+    set.write_table("fields.dat", p, {"t", "y", "rho", "u"}, body);
   }
-  return out;
 }
-
-std::string summary(const CaseSetup& s, const RunResult& r) {
+std::string bsr_summary(const BsrCaseSetup& s, const bsr::RunResult& r) {
   std::string t = "bsr: " + std::string(to_string(r.status)) + ": " + r.message + "\n";
-  if (s.scheme == Scheme::lagrangian) {
+  if (s.scheme == BsrScheme::lagrangian) {
     const auto& l = s.lparams;
-    t += "  lagrangian scheme, " + lagrangian::to_string(l.closure) + " closure, " + std::to_string(r.cells) + " cells (" +
+    t += "  lagrangian scheme, " + bsr::lagrangian::to_string(l.closure) + " closure, " + std::to_string(r.cells) + " cells (" +
          std::to_string(l.cells_per_sphere) + " per sphere), m0 = " + format_double(l.m0) + " (" +
          (s.m0_given ? "given" : "derived") + "), c = " + format_double(l.sound_speed()) + " cm/s, steps " +
          std::to_string(r.steps) + ", wall " + format_double(r.wall_seconds) + " s\n";
@@ -263,4 +243,26 @@ std::string summary(const CaseSetup& s, const RunResult& r) {
   return t;
 }
 
-}  // namespace tapdyn::bsr
+
+RunReport run_bsr(const BsrOptions& o) {
+  const dem::DemCase c = load_case(o.source);
+  const BsrCaseSetup setup = build_bsr_case(c, o.options);
+  std::error_code ec;
+  std::filesystem::create_directories(o.dir, ec);
+  if (ec) throw IoError("cannot create output directory '" + o.dir + "': " + ec.message());
+  check_writable((std::filesystem::path(o.dir) / "markers.dat").string(), "output directory");
+  const bsr::RunResult r = run_bsr_case(setup);
+  RunReport report;
+  report.text = bsr_summary(setup, r);
+  Provenance p{"bsr", o.command_line, {}, {}};
+  describe_bsr(c, setup, r, p);
+  OutputSet set(o.dir, bsr_files());
+  write_bsr_outputs(setup, r, p, set);
+  set.commit();
+  report.written = set.paths();
+  report.status = r.status;
+  if (r.status != Status::ok) report.message = "error: " + r.message;
+  return report;
+}
+
+}  // namespace tapdyn::app

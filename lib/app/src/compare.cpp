@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-#include "tapdyn/bsr/compare.hpp"
+// `tapdyn compare`: the DEM and the BSR on one case, S(t), the m0 fit, the files (one set), pictures, backend.
+#include "tapdyn/app/compare.hpp"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_min.h>
@@ -10,14 +11,15 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "rows.hpp"
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/gnuplot.hpp"
 #include "tapdyn/core/number.hpp"
 
-namespace tapdyn::bsr {
+namespace tapdyn::app {
 namespace {
 
-dem::RunResult run_dem(const dem::DemCase& c) {
+dem::RunResult run_dem_recorded(const dem::DemCase& c) {
   const dem::DemSetup d = dem::build(c);
   dem::RunOptions opt = d.options;
   opt.record_trajectories = true;
@@ -44,11 +46,11 @@ double dem_interval(const std::vector<double>& t) {
 }
 
 /// The BSR sampled at the DEM's output times k·interval, up to the DEM's last one.
-RunResult run_bsr(CaseSetup& s, double interval, double last) {
+bsr::RunResult run_bsr_sampled(BsrCaseSetup& s, double interval, double last) {
   s.options.output_interval = interval;
   s.options.duration = last;
   s.options.record_fields = false;
-  return run_case(s);
+  return run_bsr_case(s);
 }
 
 /// Sum of squared differences (cm²) over the first `rows` rows, and the count of rows compared.
@@ -88,18 +90,18 @@ void separation(const std::vector<double>& times, const std::vector<double>& dem
   c.misfit = rows > 0 ? std::sqrt(sum_squares(dem_y, bsr_y, rows, N) / static_cast<double>(rows * N)) / diameter : 0.0;
 }
 
-double misfit_at(const dem::DemCase& c, const CaseOptions& o, const dem::RunResult& dem_run, double m0) {
-  CaseOptions oo = o;
+double misfit_at(const dem::DemCase& c, const BsrCaseOptions& o, const dem::RunResult& dem_run, double m0) {
+  BsrCaseOptions oo = o;
   oo.m0 = m0;
-  CaseSetup s;
+  BsrCaseSetup s;
   try {
-    s = build(c, oo);
+    s = build_bsr_case(c, oo);
   } catch (const InvalidArgument&) {
     return 10.0;  // the column does not relax at this m0: counted as 10 d everywhere (the penalty below)
   }
   std::vector<double> t, y;
   dem_table(dem_run, c.n_spheres, t, y);
-  const RunResult r = run_bsr(s, dem_interval(t), t.back());
+  const bsr::RunResult r = run_bsr_sampled(s, dem_interval(t), t.back());
   const auto N = static_cast<std::size_t>(c.n_spheres);
   const std::size_t rows = std::min(t.size(), r.markers.size() / N);
   const double ss = sum_squares(y, r.markers, rows, N) / (c.diameter * c.diameter);
@@ -107,23 +109,23 @@ double misfit_at(const dem::DemCase& c, const CaseOptions& o, const dem::RunResu
   return std::sqrt((ss + 100.0 * missing) / static_cast<double>(t.size() * N));
 }
 
-Comparison compare(const dem::DemCase& c, const CaseOptions& o_in, const FitOptions& fit) {
+Comparison compare(const dem::DemCase& c, const BsrCaseOptions& o_in, const FitOptions& fit) {
   if (fit.enabled && !(fit.low > 0.0 && fit.low < 1.0 && fit.high > 1.0 && std::isfinite(fit.high)))
     throw InvalidArgument("fit bracket [" + format_double(fit.low) + ", " + format_double(fit.high) +
                           "] x m0; must satisfy 0 < low < 1 < high");
   if (fit.enabled && fit.scan_points < 3)
     throw InvalidArgument("fit scan_points = " + std::to_string(fit.scan_points) + "; must be >= 3");
   Comparison out;
-  CaseOptions o = o_in;
+  BsrCaseOptions o = o_in;
   // Room for the tallest column of the fit: the hydrostatic height scales like m0^(−1/2).
   if (fit.enabled && o.height == 0.0)
     o.height = static_cast<double>(c.n_spheres) * c.diameter / std::sqrt(fit.low) + 2.0;
-  out.setup = build(c, o);  // validates the case and the BSR options before the DEM runs
-  out.dem = run_dem(c);
+  out.setup = build_bsr_case(c, o);  // validates the case and the BSR options before the DEM runs
+  out.dem = run_dem_recorded(c);
   if (out.dem.status != Status::ok) return out;  // a numerical failure of the DEM: nothing to compare
   std::vector<double> t, y;
   dem_table(out.dem, c.n_spheres, t, y);
-  CaseOptions chosen = o;
+  BsrCaseOptions chosen = o;
   if (fit.enabled) {
     FitResult& f = out.fit;
     f.m0_start = out.setup.params.m0;
@@ -198,9 +200,9 @@ Comparison compare(const dem::DemCase& c, const CaseOptions& o_in, const FitOpti
     f.m0 = f.m0_start * std::exp(xbest);
     f.misfit = fbest;
     chosen.m0 = f.m0;
-    out.setup = build(c, chosen);
+    out.setup = build_bsr_case(c, chosen);
   }
-  out.bsr = run_bsr(out.setup, dem_interval(t), t.back());
+  out.bsr = run_bsr_sampled(out.setup, dem_interval(t), t.back());
   const auto N = static_cast<std::size_t>(c.n_spheres);
   const std::size_t rows = std::min(t.size(), out.bsr.markers.size() / N);
   for (std::size_t i = 0; i < rows; ++i)
@@ -233,25 +235,21 @@ std::string m0_source(const Comparison& r) {
   if (r.fit.status != Status::not_run) return "fitted";
   return r.setup.m0_given ? "given" : "derived (no fit)";
 }
-void row(std::string& b, std::initializer_list<double> v) {
-  bool first = true;
-  for (double x : v) {
-    if (!first) b += ' ';
-    first = false;
-    append_double(b, x);
-  }
-  b += '\n';
-}
+using detail::append_row;
 }  // namespace
 
-std::vector<std::string> write_comparison(const dem::DemCase& c, const Comparison& r, const Provenance& base,
-                                          const std::string& dir) {
-  std::vector<std::string> out;
+const std::vector<std::string>& comparison_files() {
+  static const std::vector<std::string> names{"separation.dat", "ke.dat",     "dem_trajectories.dat",     "bsr_markers.dat",
+                                              "summary.dat",    "fit.dat",    "compare_trajectories.png", "compare_ke.png"};
+  return names;
+}
+
+void write_comparison(const dem::DemCase& c, const Comparison& r, const Provenance& base, OutputSet& set) {
   const auto N = static_cast<std::size_t>(c.n_spheres);
   const double d = c.diameter;
   Provenance p = base;
   p.add("compare.scheme", to_string(r.setup.scheme));
-  p.add("compare.closure", r.setup.scheme == Scheme::lagrangian ? lagrangian::to_string(r.setup.lparams.closure)
+  p.add("compare.closure", r.setup.scheme == BsrScheme::lagrangian ? bsr::lagrangian::to_string(r.setup.lparams.closure)
                                                                : std::string("kernel"));
   p.add("compare.m0_source", m0_source(r));
   p.add("compare.m0", r.setup.params.m0);
@@ -276,74 +274,52 @@ std::vector<std::string> write_comparison(const dem::DemCase& c, const Compariso
   {
     std::string b;
     for (std::size_t i = 0; i < r.times.size(); ++i)
-      row(b, {r.times[i], r.separation[i], r.separation[i] / d, static_cast<double>(r.worst[i])});
-    write_table(dir + "/separation.dat", p, {"t", "S", "S_over_d", "sphere"}, b);
-    out.push_back(dir + "/separation.dat");
+      append_row(b, {r.times[i], r.separation[i], r.separation[i] / d, static_cast<double>(r.worst[i])});
+    set.write_table("separation.dat", p, {"t", "S", "S_over_d", "sphere"}, b);
   }
   {
     std::string b;
     const std::size_t nk = std::min(r.ke_dem.size(), r.ke_bsr.size());
     for (std::size_t i = 0; i < nk; ++i)
-      row(b, {r.times[i], r.ke_dem[i], r.ke_bsr[i], r.ke_max_dem > 0.0 ? r.ke_dem[i] / r.ke_max_dem : 0.0,
+      append_row(b, {r.times[i], r.ke_dem[i], r.ke_bsr[i], r.ke_max_dem > 0.0 ? r.ke_dem[i] / r.ke_max_dem : 0.0,
               r.ke_max_bsr > 0.0 ? r.ke_bsr[i] / r.ke_max_bsr : 0.0});
     Provenance q = p;
     q.note("KE_n := KE/KE_max (paper Fig. 6), each curve normalised by its own maximum");
-    write_table(dir + "/ke.dat", q, {"t", "ke_dem", "ke_bsr", "ken_dem", "ken_bsr"}, b);
-    out.push_back(dir + "/ke.dat");
+    set.write_table("ke.dat", q, {"t", "ke_dem", "ke_bsr", "ken_dem", "ken_bsr"}, b);
   }
   {
-    std::string b, cols;
+    std::string b;
     std::vector<std::string> names{"t"};
-    for (std::size_t k = 1; k <= N; ++k) names.push_back("y_" + std::to_string(k));
+    detail::numbered_columns(names, "y_", N);
     std::vector<double> t, y;
     dem_table(r.dem, c.n_spheres, t, y);
     for (std::size_t i = 0; i < t.size(); ++i) {
       append_double(b, t[i]);
-      for (std::size_t k = 0; k < N; ++k) {
-        b += ' ';
-        append_double(b, y[i * N + k]);
-      }
+      detail::append_values(b, &y[i * N], N);
       b += '\n';
     }
-    write_table(dir + "/dem_trajectories.dat", p, names, b);
-    out.push_back(dir + "/dem_trajectories.dat");
-    b.clear();
-    names.insert(names.begin() + 1, "floor_y");
-    for (std::size_t i = 0; i < r.bsr.times.size(); ++i) {
-      append_double(b, r.bsr.times[i]);
-      b += ' ';
-      append_double(b, r.bsr.floor_y[i]);
-      for (std::size_t k = 0; k < N; ++k) {
-        b += ' ';
-        append_double(b, r.bsr.markers[i * N + k]);
-      }
-      b += '\n';
-    }
+    set.write_table("dem_trajectories.dat", p, names, b);
     Provenance q = p;
     q.add("bsr.status", std::string(to_string(r.bsr.status)));
     q.add("bsr.message", r.bsr.message);
-    write_table(dir + "/bsr_markers.dat", q, names, b);
-    out.push_back(dir + "/bsr_markers.dat");
+    set.write_table("bsr_markers.dat", q, marker_columns(c.n_spheres), marker_rows(r.bsr, c.n_spheres));
   }
   {
     std::string b;
-    row(b, {r.setup.params.m0, r.max_separation / d, r.time_of_max, r.misfit, r.ke_max_difference, r.ke_rms_difference,
+    append_row(b, {r.setup.params.m0, r.max_separation / d, r.time_of_max, r.misfit, r.ke_max_difference, r.ke_rms_difference,
             r.fit.status == Status::not_run ? 0.0 : static_cast<double>(r.fit.iterations),
             r.fit.status == Status::ok ? 1.0 : 0.0});
-    write_table(dir + "/summary.dat", p,
-                {"m0", "max_S_over_d", "t_max_S", "misfit_over_d", "ke_max_diff", "ke_rms_diff", "fit_iterations",
-                 "fit_converged"},
-                b);
-    out.push_back(dir + "/summary.dat");
+    set.write_table("summary.dat", p,
+                    {"m0", "max_S_over_d", "t_max_S", "misfit_over_d", "ke_max_diff", "ke_rms_diff", "fit_iterations",
+                     "fit_converged"},
+                    b);
   }
   if (r.fit.status != Status::not_run) {
     std::string b;
     for (std::size_t i = 0; i < r.fit.evaluated_m0.size(); ++i)
-      row(b, {static_cast<double>(i + 1), r.fit.evaluated_m0[i], r.fit.evaluated_misfit[i]});
-    write_table(dir + "/fit.dat", p, {"evaluation", "m0", "misfit_over_d"}, b);
-    out.push_back(dir + "/fit.dat");
+      append_row(b, {static_cast<double>(i + 1), r.fit.evaluated_m0[i], r.fit.evaluated_misfit[i]});
+    set.write_table("fit.dat", p, {"evaluation", "m0", "misfit_over_d"}, b);
   }
-  return out;
 }
 
 std::vector<std::string> plot_comparison(const dem::DemCase& c, const Comparison& r, const std::string& dir) {
@@ -380,13 +356,13 @@ std::vector<std::string> plot_comparison(const dem::DemCase& c, const Comparison
   return written;
 }
 
-std::string summary(const Comparison& r) {
+std::string comparison_summary(const Comparison& r) {
   const double d = r.setup.params.diameter;
   std::string t = "compare: DEM " + std::to_string(r.dem.steps) + " steps; BSR " + std::string(to_string(r.bsr.status)) +
                   ": " + r.bsr.message + "\n";
   t += "  scheme " + to_string(r.setup.scheme) + ", closure " +
-       (r.setup.scheme == Scheme::lagrangian ? lagrangian::to_string(r.setup.lparams.closure) : std::string("kernel")) +
-       (r.setup.scheme == Scheme::lagrangian ? ", " + std::to_string(r.setup.lparams.cells_per_sphere) + " cells per sphere"
+       (r.setup.scheme == BsrScheme::lagrangian ? bsr::lagrangian::to_string(r.setup.lparams.closure) : std::string("kernel")) +
+       (r.setup.scheme == BsrScheme::lagrangian ? ", " + std::to_string(r.setup.lparams.cells_per_sphere) + " cells per sphere"
                                              : ", " + std::to_string(r.setup.params.cells_per_radius) + " cells per radius") +
        ", m0 " + m0_source(r) + "\n";
   t += "  m0 = " + format_double(r.setup.params.m0) + ", max S / d = " + format_double(r.max_separation / d) +
@@ -400,4 +376,32 @@ std::string summary(const Comparison& r) {
   return t;
 }
 
-}  // namespace tapdyn::bsr
+RunReport run_compare(const CompareOptions& o) {
+  const dem::DemCase c = load_case(o.source);
+  if (o.plot) require_gnuplot();
+  check_output_directory(o.dir);
+  const Comparison r = compare(c, o.options, o.fit);
+  RunReport report;
+  if (r.dem.status != Status::ok) {
+    report.status = r.dem.status;
+    report.message = "error: DEM run: " + r.dem.message + "; nothing written";
+    return report;
+  }
+  report.text = comparison_summary(r);
+  std::error_code ec;
+  std::filesystem::create_directories(o.dir, ec);
+  if (ec) throw IoError("cannot create output directory '" + o.dir + "': " + ec.message());
+  Provenance p{"compare", o.command_line, {}, {}};
+  describe_bsr(c, r.setup, r.bsr, p);
+  OutputSet set(o.dir, comparison_files());
+  write_comparison(c, r, p, set);
+  set.commit();
+  report.written = set.paths();
+  if (o.plot)
+    for (const auto& png : plot_comparison(c, r, o.dir)) report.written.push_back(png);
+  report.status = r.bsr.status;
+  if (r.bsr.status != Status::ok) report.message = "error: BSR run: " + r.bsr.message;
+  return report;
+}
+
+}  // namespace tapdyn::app

@@ -1,48 +1,52 @@
 // SPDX-License-Identifier: MIT
-#include "tapdyn/dem/output.hpp"
+// `tapdyn dem`: the DEM column's data files (one set per run), summary, pictures and backend.
+#include "tapdyn/app/dem_run.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 
+#include "rows.hpp"
+#include "tapdyn/core/error.hpp"
 #include "tapdyn/core/gnuplot.hpp"
 #include "tapdyn/core/number.hpp"
 
-namespace tapdyn::dem {
+namespace tapdyn::app {
 
 namespace {
 std::string join(const std::string& dir, const char* name) { return (std::filesystem::path(dir) / name).string(); }
-
-void row(std::string& out, std::initializer_list<double> values) {
-  bool first = true;
-  for (double v : values) {
-    if (!first) out += ' ';
-    append_double(out, v);
-    first = false;
-  }
-  out += '\n';
-}
-
 }  // namespace
 
-std::vector<std::string> section_columns() {
+dem::DemCase load_case(const CaseSource& s) {
+  dem::DemCase c = s.case_file.empty() ? dem::DemCase{} : dem::load_case(s.case_file);
+  for (const auto& a : s.sets) dem::apply_setting(c, a);
+  return c;
+}
+
+const std::vector<std::string>& dem_files() {
+  static const std::vector<std::string> names{"trajectories.dat", "com.dat",          "energy.dat",
+                                              "taps.dat",         "trajectories.png", "ke.png"};
+  return names;
+}
+
+std::vector<std::string> dem_section_columns() {
   return {"tap",           "t_start[s]",        "com_y_start[cm]", "com_v_start[cm/s]", "outcome",
           "chatters",      "t_takeoff[s]",      "com_y_takeoff[cm]", "v_takeoff[cm/s]", "floor_v_takeoff[cm/s]",
           "t_apex[s]",     "com_y_apex[cm]",    "impacted",        "t_impact[s]",       "phase_impact[1]",
           "v_impact[cm/s]", "floor_y_impact[cm]", "floor_v_impact[cm/s]"};
 }
 
-std::string section_rows(const std::vector<TapSection>& taps) {
+std::string dem_section_rows(const std::vector<dem::TapSection>& taps) {
   std::string body;
   for (const auto& t : taps)
-    row(body, {static_cast<double>(t.tap), t.t_start, t.com_y_start, t.com_v_start,
+    detail::append_row(body, {static_cast<double>(t.tap), t.t_start, t.com_y_start, t.com_v_start,
                static_cast<double>(code(t.outcome)), static_cast<double>(t.chatters), t.t_takeoff,
                t.com_y_takeoff, t.v_takeoff, t.floor_v_takeoff, t.t_apex, t.com_y_apex, t.impacted ? 1.0 : 0.0,
                t.t_impact, t.phase_impact, t.v_impact, t.floor_y_impact, t.floor_v_impact});
   return body;
 }
 
-void section_notes(Provenance& p) {
+void dem_section_notes(Provenance& p) {
   p.note("taps: Poincare-section events of the column per tap (docs/dem.md, 'Section events'); com = centre of mass");
   p.note("outcome: 0 flew (took off and landed before the next tap), 1 stayed (no take-off), 2 in_flight "
          "(still in flight at the next tap's start or the run's end)");
@@ -51,19 +55,8 @@ void section_notes(Provenance& p) {
   p.note("event columns are 0 when took off/impacted did not happen (took off iff outcome != 1)");
 }
 
-void write_sections(const std::string& path, const std::vector<TapSection>& taps, Provenance p) {
-  section_notes(p);
-  write_table(path, p, section_columns(), section_rows(taps));
-}
-
-void describe(const DemCase& c, const RunResult& r, Provenance& p) {
-  DemCase copy = c;
-  visit_fields(copy, [&p](std::string_view name, auto& ref, const char*) {
-    using T = std::remove_reference_t<decltype(ref)>;
-    if constexpr (std::is_same_v<T, std::string>) p.add(std::string(name), ref);
-    else if constexpr (std::is_same_v<T, bool>) p.add(std::string(name), std::string(ref ? "true" : "false"));
-    else p.add(std::string(name), ref);
-  });
+void describe_dem(const dem::DemCase& c, const dem::RunResult& r, Provenance& p) {
+  detail::describe_case(c, p);
   p.add("k2", c.k1 / (c.restitution * c.restitution));
   p.add("dt_paper_estimate", r.time_step.dt_paper);
   p.add("contact_time", r.time_step.contact_time);
@@ -77,63 +70,56 @@ void describe(const DemCase& c, const RunResult& r, Provenance& p) {
   p.note("contact: Walton & Braun, J. Rheol. 30, 949 (1986); integrator: leapfrog, Blackmore et al. eqs. (2)-(3)");
 }
 
-std::vector<std::string> write_outputs(const DemCase& c, const RunResult& r, const Provenance& base,
-                                       const std::string& dir) {
-  std::vector<std::string> written;
+void write_dem_outputs(const dem::DemCase& c, const dem::RunResult& r, const Provenance& base, OutputSet& set) {
   const std::size_t n = r.final_state.y.size();
   if (c.write_trajectories && !r.trajectories.empty()) {
     std::vector<std::string> cols{"t"};
-    for (std::size_t k = 1; k <= n; ++k) cols.push_back("y_" + std::to_string(k));
-    for (std::size_t k = 1; k <= n; ++k) cols.push_back("v_" + std::to_string(k));
+    detail::numbered_columns(cols, "y_", n);
+    detail::numbered_columns(cols, "v_", n);
     std::string body;
     const std::size_t width = 2 * n + 1;
     for (std::size_t i = 0; i + width <= r.trajectories.size(); i += width) {
-      for (std::size_t j = 0; j < width; ++j) {
-        if (j) body += ' ';
-        append_double(body, r.trajectories[i + j]);
-      }
+      append_double(body, r.trajectories[i]);
+      detail::append_values(body, &r.trajectories[i + 1], width - 1);
       body += '\n';
     }
     Provenance p = base;
     p.note("trajectories: sphere centres y_k (cm) and synchronous velocities v_k (cm/s) at the output times");
-    written.push_back(join(dir, "trajectories.dat"));
-    write_table(written.back(), p, cols, body);
+    set.write_table("trajectories.dat", p, cols, body);
   }
   if (c.write_com && !r.samples.empty()) {
     double ke_max = 0.0;
     for (const auto& s : r.samples) ke_max = std::max(ke_max, s.ke);
     std::string body;
     for (const auto& s : r.samples)
-      row(body, {s.t, s.floor_y, s.floor_v, s.com_y, s.com_v, s.ke, ke_max > 0.0 ? s.ke / ke_max : 0.0});
+      detail::append_row(body, {s.t, s.floor_y, s.floor_v, s.com_y, s.com_v, s.ke, ke_max > 0.0 ? s.ke / ke_max : 0.0});
     Provenance p = base;
     p.add("ke_max", ke_max);
     p.note("com: floor position/velocity, centre of mass height/velocity, kinetic energy and KE/KE_max");
-    written.push_back(join(dir, "com.dat"));
-    write_table(written.back(), p, {"t", "floor_y", "floor_v", "com_y", "com_v", "ke", "ke_norm"}, body);
+    set.write_table("com.dat", p, {"t", "floor_y", "floor_v", "com_y", "com_v", "ke", "ke_norm"}, body);
   }
   if (c.write_energy && !r.samples.empty()) {
     std::string body;
     for (const auto& s : r.samples)
-      row(body, {s.t, s.ke_leapfrog, s.pe, s.elastic, s.dissipated, s.floor_work, s.residual,
+      detail::append_row(body, {s.t, s.ke_leapfrog, s.pe, s.elastic, s.dissipated, s.floor_work, s.residual,
                  s.residual / std::abs(r.initial_energy), s.residual_sync / std::abs(r.initial_energy)});
     Provenance p = base;
     p.add("initial_energy", r.initial_energy);
     p.note("audit: ke_leapfrog + pe + elastic + dissipated = initial_energy + floor_work + residual (erg)");
     p.note("ke_leapfrog = sum m v(i-1/2) v(i+1/2)/2 makes the audit exact; rel_residual_sync uses sum m v(i)^2/2 (O(dt^2))");
-    written.push_back(join(dir, "energy.dat"));
-    write_table(written.back(), p,
+    set.write_table("energy.dat", p,
                 {"t", "ke_leapfrog", "pe", "elastic", "dissipated", "floor_work", "residual", "rel_residual",
                  "rel_residual_sync"},
                 body);
   }
   if (c.write_taps) {
-    written.push_back(join(dir, "taps.dat"));
-    write_sections(written.back(), r.taps, base);
+    Provenance p = base;
+    dem_section_notes(p);
+    set.write_table("taps.dat", p, dem_section_columns(), dem_section_rows(r.taps));
   }
-  return written;
 }
 
-std::string summary(const DemCase& c, const RunResult& r) {
+std::string dem_summary(const dem::DemCase& c, const dem::RunResult& r) {
   std::string s;
   auto line = [&s](const std::string& k, const std::string& v) { s += k + ": " + v + "\n"; };
   line("case", c.title);
@@ -170,7 +156,7 @@ std::string summary(const DemCase& c, const RunResult& r) {
   return s;
 }
 
-std::vector<std::string> plot_outputs(const DemCase& c, const RunResult& r, const std::string& dir) {
+std::vector<std::string> plot_dem_outputs(const dem::DemCase& c, const dem::RunResult& r, const std::string& dir) {
   std::vector<std::string> written;
   const std::size_t n = r.final_state.y.size();
   const std::string traj = join(dir, "trajectories.dat"), com = join(dir, "com.dat");
@@ -201,4 +187,34 @@ std::vector<std::string> plot_outputs(const DemCase& c, const RunResult& r, cons
   return written;
 }
 
-}  // namespace tapdyn::dem
+RunReport run_dem(const DemOptions& o) {
+  const dem::DemCase c = load_case(o.source);
+  const dem::DemSetup setup = dem::build(c);
+  if (o.plot) require_gnuplot();
+  // Check the directory before the run; create it only after a successful one.
+  check_output_directory(o.dir);
+  dem::RunOptions opt = setup.options;
+  opt.progress = o.progress;
+  const dem::RunResult r = dem::run(setup.params, setup.y0, setup.v0, opt);
+  RunReport report;
+  report.text = dem_summary(c, r);
+  report.status = r.status;
+  if (r.status != Status::ok) {
+    report.message = "error: " + r.message + "; nothing written";
+    return report;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(o.dir, ec);
+  if (ec) throw IoError("cannot create output directory '" + o.dir + "': " + ec.message());
+  Provenance p{"dem", o.command_line, {}, {}};
+  describe_dem(c, r, p);
+  OutputSet set(o.dir, dem_files());
+  write_dem_outputs(c, r, p, set);
+  set.commit();
+  report.written = set.paths();
+  if (o.plot)
+    for (const auto& png : plot_dem_outputs(c, r, o.dir)) report.written.push_back(png);
+  return report;
+}
+
+}  // namespace tapdyn::app

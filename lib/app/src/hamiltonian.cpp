@@ -1,17 +1,22 @@
 // SPDX-License-Identifier: MIT
-// Writers and pictures of `tapdyn hamiltonian` and `tapdyn invariants`.
+// `tapdyn hamiltonian` and `tapdyn invariants`: writers, pictures, the invariant report, the backends.
+#include "tapdyn/app/hamiltonian.hpp"
+
+#include <memory>
 #include <variant>
 
-#include "system_kind.hpp"
 #include "tapdyn/core/gnuplot.hpp"
 #include "tapdyn/core/number.hpp"
-#include "tapdyn/hamiltonian/run.hpp"
 
-namespace tapdyn::hamiltonian {
+namespace tapdyn::app {
 
 namespace {
-using detail::is_magnets;
-using detail::space_dimension;
+using hamiltonian::BecVortices;
+using hamiltonian::Invariants;
+using hamiltonian::is_magnets;
+using hamiltonian::RunOutput;
+using hamiltonian::space_dimension;
+using hamiltonian::System;
 
 void describe(const RunOutput& o, Provenance& p) {
   const auto& c = o.config;
@@ -94,8 +99,8 @@ void write_trajectory(const RunOutput& o, Provenance p, AtomicFile& file) {
   file.write(text);
 }
 
-void write_invariant_errors(const RunOutput& o, const InvariantErrors& e, const InvariantSummary& s, Provenance p,
-                            AtomicFile& file) {
+void write_invariant_errors(const RunOutput& o, const hamiltonian::InvariantErrors& e,
+                            const hamiltonian::InvariantSummary& s, Provenance p, AtomicFile& file) {
   describe(o, p);
   p.add("max_rel_dH_T", s.max_energy_T);
   p.add("max_rel_dH_10T", s.max_energy_10T);
@@ -155,4 +160,58 @@ void plot_invariant_errors(const std::string& data, const std::string& png, cons
   render_png(png, s, 1000, 650);
 }
 
-}  // namespace tapdyn::hamiltonian
+std::string invariant_report(const RunOutput& o, const hamiltonian::InvariantSummary& s, double tolerance) {
+  std::string r;
+  r += "system " + o.config.system + ", scheme " + o.config.scheme + " (order " + std::to_string(o.order) +
+       (o.symplectic ? ", symplectic" : ", not symplectic") + "), status " + std::string(to_string(o.result.status)) + "\n";
+  if (!o.result.message.empty()) r += "message: " + o.result.message + "\n";
+  r += "max |dH/H| over [0, T]:   " + format_double(s.max_energy_T) + "\n";
+  r += "max |dH/H| over [0, 10T]: " + format_double(s.max_energy_10T) + " (ratio " + format_double(s.ratio) + ")\n";
+  r += "secular slope of dH/H:    " + format_double(s.slope) + " per time unit\n";
+  if (o.conserved.linear) r += "max linear impulse error: " + format_double(s.max_linear) + "\n";
+  if (o.conserved.angular) r += "max angular impulse error: " + format_double(s.max_angular) + "\n";
+  r += std::string(s.pass ? "PASS" : "FAIL") + " (tolerance " + format_double(tolerance) + ")\n";
+  return r;
+}
+
+RunReport run_hamiltonian(const HamiltonianOptions& o) {
+  RunReport r;
+  AtomicFile out(o.output);
+  const auto result = hamiltonian::run(o.config);
+  write_trajectory(result, Provenance{"hamiltonian", o.command_line, {}, {}}, out);
+  out.commit();
+  if (!out.is_stdout()) r.written.push_back(o.output);
+  r.status = result.result.status;
+  if (r.status != Status::ok) {
+    r.message = std::string(to_string(r.status)) + ": " + result.result.message;
+    return r;
+  }
+  if (!o.plot.empty()) {
+    plot_trajectory(o.output, o.plot, result);
+    r.written.push_back(o.plot);
+  }
+  return r;
+}
+
+RunReport run_invariants(const HamiltonianOptions& o, double tolerance) {
+  RunReport r;
+  std::unique_ptr<AtomicFile> out;
+  if (o.output != "-") out = std::make_unique<AtomicFile>(o.output);
+  const auto result = hamiltonian::run(o.config);
+  const auto errors = hamiltonian::invariant_errors(result);
+  const auto summary = hamiltonian::summarise(result, errors, tolerance);
+  r.text = invariant_report(result, summary, tolerance);
+  r.check_failed = !summary.pass;
+  if (out) {
+    write_invariant_errors(result, errors, summary, Provenance{"invariants", o.command_line, {}, {}}, *out);
+    out->commit();
+    r.written.push_back(o.output);
+    if (!o.plot.empty()) {
+      plot_invariant_errors(o.output, o.plot, result);
+      r.written.push_back(o.plot);
+    }
+  }
+  return r;
+}
+
+}  // namespace tapdyn::app
