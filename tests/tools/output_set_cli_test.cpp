@@ -4,6 +4,7 @@
 // disk, simulated by a file-size limit) exits 2 and leaves the previous set exactly as it was.
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -60,21 +61,22 @@ TEST_CASE("compare into a full disk exits 2 and leaves the previous set of files
   const auto before = contents(d.path / "cmp");
   REQUIRE(before.count("separation.dat") == 1);
   REQUIRE(before.count("summary.dat") == 1);
-  // A limit the first file (separation.dat) fits under but bsr_markers.dat does not: without the
-  // set, separation.dat was replaced and the rest left stale (the issue-14 report). Sizes measured
-  // here, so the test does not depend on the header's length.
-  const auto small = before.at("separation.dat").size(), big = before.at("bsr_markers.dat").size();
-  const auto blocks = (small + big) / 2 / 1024;  // ulimit -f counts 1024-byte blocks
-  REQUIRE(small < blocks * 1024);
+  // A limit the first file written (separation.dat) fits under but a later one does not: without
+  // the set, separation.dat was replaced and the rest left stale (the issue-14 report). Sizes
+  // measured here, so the test does not depend on the header's length.
+  const auto small = before.at("separation.dat").size();
+  std::size_t big = 0;
+  for (const auto& [name, text] : before) big = std::max(big, text.size());
+  const auto blocks = small / 1024 + 1;  // ulimit -f counts 1024-byte blocks
   REQUIRE(blocks * 1024 < big);
   // SIGXFSZ ignored (inherited through exec): the write fails with EFBIG, as ENOSPC would.
   const std::string cmd = "bash -c \"trap '' XFSZ; ulimit -f " + std::to_string(blocks) + "; exec '" + TAPDYN_EXE + "' compare" +
-                          tiny_compare + " --m0 0.5 -o '" + out + "'\" >/dev/null 2>'" + d.file("err") + "'";
+                          tiny_compare + " --courant 0.4 -o '" + out + "'\" >/dev/null 2>'" + d.file("err") + "'";
   const int rc = std::system(cmd.c_str());
   const std::string err = slurp(d.file("err"));
   fs::remove(d.file("err"));
   INFO(err);
   CHECK((WIFEXITED(rc) ? WEXITSTATUS(rc) : -1) == 2);
-  CHECK(err.find("tapdyn compare: error:") != std::string::npos);
+  CHECK(err.find("tapdyn compare: error: cannot finish output file") != std::string::npos);  // not a bad-input exit
   CHECK(contents(d.path / "cmp") == before);  // every file as before, and no temporary
 }
