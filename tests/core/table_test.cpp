@@ -170,6 +170,14 @@ void previous_set(const fs::path& d) {
   for (const char* n : {"a.dat", "b.dat", "c.dat"}) std::ofstream(d / n) << "old " << n[0] << "\n";
 }
 const std::vector<std::string> family{"a.dat", "b.dat", "c.dat", "a.png"};
+/// The previous set is there as it was, with no temporary beside it; then `d` is removed.
+void check_previous_set_and_remove(const fs::path& d) {
+  CHECK(slurp(d / "a.dat") == "old a\n");
+  CHECK(slurp(d / "b.dat") == "old b\n");
+  CHECK(slurp(d / "c.dat") == "old c\n");
+  CHECK(no_temporaries(d));
+  fs::remove_all(d);
+}
 }  // namespace
 
 TEST_CASE("OutputSet: the files appear together on commit, and the family's stale files go", "[unit]") {
@@ -246,11 +254,7 @@ TEST_CASE("OutputSet: a failure in the last file leaves the previous set intact"
     fs::remove_all(d / "c.dat");
     std::ofstream(d / "c.dat") << "old c\n";  // for the common checks below
   }
-  CHECK(slurp(d / "a.dat") == "old a\n");
-  CHECK(slurp(d / "b.dat") == "old b\n");
-  CHECK(slurp(d / "c.dat") == "old c\n");
-  CHECK(no_temporaries(d));
-  fs::remove_all(d);
+  check_previous_set_and_remove(d);
 }
 
 TEST_CASE("OutputSet: SIGTERM before the commit removes every temporary of the set", "[unit]") {
@@ -278,8 +282,5 @@ TEST_CASE("OutputSet: SIGTERM before the commit removes every temporary of the s
   REQUIRE(::waitpid(pid, &status, 0) == pid);
   CHECK(WIFSIGNALED(status));
   CHECK(WTERMSIG(status) == SIGTERM);
-  CHECK(slurp(d / "a.dat") == "old a\n");
-  CHECK(slurp(d / "c.dat") == "old c\n");
-  CHECK(no_temporaries(d));
-  fs::remove_all(d);
+  check_previous_set_and_remove(d);
 }

@@ -25,6 +25,13 @@ const std::string short_dem = " --set n_spheres=3 --set duration=0.05 --set tap_
 const std::string tiny_compare = std::string(" --case '") + TAPDYN_SOURCE_DIR +
                                  "/data/cases/fig4.toml' --set n_spheres=3 --set duration=0.2 --cells-per-radius 2 --height 2";
 
+/// Runs tapdyn and requires exit 0.
+void run_ok(const std::string& args) {
+  const auto r = run_tapdyn(args);
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+}
+
 std::map<std::string, std::string> contents(const fs::path& dir) {
   std::map<std::string, std::string> m;
   for (const auto& e : fs::directory_iterator(dir)) m[e.path().filename().string()] = slurp(e.path().string());
@@ -35,15 +42,11 @@ std::map<std::string, std::string> contents(const fs::path& dir) {
 TEST_CASE("dem --set write_trajectories=false removes the trajectories.dat of an earlier dem run", "[unit]") {
   TempDir d("set_stale");
   const std::string out = d.file("run");
-  const auto first = run_tapdyn("dem" + short_dem + " -o '" + out + "'");
-  INFO(first.err);
-  REQUIRE(first.status == 0);
+  run_ok("dem" + short_dem + " -o '" + out + "'");
   REQUIRE(fs::exists(d.path / "run" / "trajectories.dat"));
   fs::path mine = d.path / "run" / "notes.txt";  // not a dem file: never touched
   { std::ofstream(mine) << "mine\n"; }
-  const auto second = run_tapdyn("dem" + short_dem + " --set write_trajectories=false -o '" + out + "'");
-  INFO(second.err);
-  REQUIRE(second.status == 0);
+  run_ok("dem" + short_dem + " --set write_trajectories=false -o '" + out + "'");
   CHECK_FALSE(fs::exists(d.path / "run" / "trajectories.dat"));
   for (const char* f : {"com.dat", "energy.dat", "taps.dat"})
     CHECK(slurp((d.path / "run" / f).string()).find("write_trajectories = false") != std::string::npos);
@@ -55,9 +58,7 @@ TEST_CASE("dem --set write_trajectories=false removes the trajectories.dat of an
 TEST_CASE("compare into a full disk exits 2 and leaves the previous set of files as it was", "[unit]") {
   TempDir d("set_full");
   const std::string out = d.file("cmp");
-  const auto first = run_tapdyn("compare" + tiny_compare + " -o '" + out + "'");
-  INFO(first.err);
-  REQUIRE(first.status == 0);
+  run_ok("compare" + tiny_compare + " -o '" + out + "'");
   const auto before = contents(d.path / "cmp");
   REQUIRE(before.count("separation.dat") == 1);
   REQUIRE(before.count("summary.dat") == 1);

@@ -21,11 +21,7 @@ BsrCaseSetup build_bsr_case(const dem::DemCase& c, const BsrCaseOptions& o) {
   s.m0_given = o.m0 > 0.0;
   s.n_spheres = c.n_spheres;
   bsr::BsrParams& p = s.params;
-  p.diameter = c.diameter;
-  p.density = c.density;
-  p.k1 = c.k1;
-  p.restitution = c.restitution;
-  p.gravity = c.gravity;
+  detail::copy_case_physics(c, p);
   p.floor = d.params.floor;
   p.cells_per_radius = o.cells_per_radius;
   p.dissipation_velocity = o.dissipation_velocity;
@@ -44,11 +40,7 @@ BsrCaseSetup build_bsr_case(const dem::DemCase& c, const BsrCaseOptions& o) {
   if (o.scheme == BsrScheme::lagrangian) {
     bsr::lagrangian::Params& l = s.lparams;
     l.n_spheres = c.n_spheres;
-    l.diameter = c.diameter;
-    l.density = c.density;
-    l.k1 = c.k1;
-    l.restitution = c.restitution;
-    l.gravity = c.gravity;
+    detail::copy_case_physics(c, l);
     l.closure = o.closure;
     l.cells_per_sphere = o.cells_per_sphere;
     l.dissipation_velocity = o.dissipation_velocity;
@@ -129,18 +121,18 @@ void describe_bsr(const dem::DemCase& c, const BsrCaseSetup& s, const bsr::RunRe
   p.add("bsr.cells_per_radius", s.params.cells_per_radius);
   p.add("bsr.cell", s.params.cell());
   p.add("bsr.height", s.params.height);
-  p.add("bsr.courant", s.options.courant);
-  p.add("bsr.dissipation_velocity", s.params.dissipation_velocity);
-  p.add("bsr.hyperviscosity", s.params.hyperviscosity);
-  p.add("bsr.edge_fraction", s.params.edge_fraction);
-  p.add("bsr.vacuum_fraction", s.params.vacuum_fraction);
+  detail::add_numbers(p, {{"bsr.courant", s.options.courant},
+                          {"bsr.dissipation_velocity", s.params.dissipation_velocity},
+                          {"bsr.hyperviscosity", s.params.hyperviscosity},
+                          {"bsr.edge_fraction", s.params.edge_fraction},
+                          {"bsr.vacuum_fraction", s.params.vacuum_fraction}});
   p.add("bsr.relax", std::string(s.relaxation.status == Status::not_run ? "false" : "true"));
   if (s.relaxation.status != Status::not_run) {
     p.add("bsr.relax_status", std::string(to_string(s.relaxation.status)));
-    p.add("bsr.relax_time", s.relaxation.time);
-    p.add("bsr.relax_residual_velocity", s.relaxation.residual_velocity);
-    p.add("bsr.relax_profile_change", s.relaxation.profile_change);
-    p.add("bsr.relax_profile_interval", s.relaxation.profile_interval);
+    detail::add_numbers(p, {{"bsr.relax_time", s.relaxation.time},
+                            {"bsr.relax_residual_velocity", s.relaxation.residual_velocity},
+                            {"bsr.relax_profile_change", s.relaxation.profile_change},
+                            {"bsr.relax_profile_interval", s.relaxation.profile_interval}});
   }
   p.add("status", std::string(to_string(r.status)));
   p.add("message", r.message);
@@ -247,19 +239,16 @@ std::string bsr_summary(const BsrCaseSetup& s, const bsr::RunResult& r) {
 RunReport run_bsr(const BsrOptions& o) {
   const dem::DemCase c = load_case(o.source);
   const BsrCaseSetup setup = build_bsr_case(c, o.options);
-  std::error_code ec;
-  std::filesystem::create_directories(o.dir, ec);
-  if (ec) throw IoError("cannot create output directory '" + o.dir + "': " + ec.message());
+  detail::create_output_directory(o.dir);
   check_writable((std::filesystem::path(o.dir) / "markers.dat").string(), "output directory");
   const bsr::RunResult r = run_bsr_case(setup);
   RunReport report;
   report.text = bsr_summary(setup, r);
   Provenance p{"bsr", o.command_line, {}, {}};
   describe_bsr(c, setup, r, p);
-  OutputSet set(o.dir, bsr_files());
-  write_bsr_outputs(setup, r, p, set);
-  set.commit();
-  report.written = set.paths();
+  detail::write_set(
+      report, o.dir, bsr_files(), [&](OutputSet& set) { write_bsr_outputs(setup, r, p, set); }, false,
+      [] { return std::vector<std::string>{}; });
   report.status = r.status;
   if (r.status != Status::ok) report.message = "error: " + r.message;
   return report;

@@ -252,21 +252,19 @@ void write_comparison(const dem::DemCase& c, const Comparison& r, const Provenan
   p.add("compare.closure", r.setup.scheme == BsrScheme::lagrangian ? bsr::lagrangian::to_string(r.setup.lparams.closure)
                                                                : std::string("kernel"));
   p.add("compare.m0_source", m0_source(r));
-  p.add("compare.m0", r.setup.params.m0);
-  p.add("compare.max_S", r.max_separation);
-  p.add("compare.max_S_over_d", r.max_separation / d);
-  p.add("compare.time_of_max_S", r.time_of_max);
-  p.add("compare.misfit_over_d", r.misfit);
-  p.add("compare.ke_max_dem", r.ke_max_dem);
-  p.add("compare.ke_max_bsr", r.ke_max_bsr);
-  p.add("compare.ke_max_difference", r.ke_max_difference);
-  p.add("compare.ke_rms_difference", r.ke_rms_difference);
+  detail::add_numbers(p, {{"compare.m0", r.setup.params.m0},
+                          {"compare.max_S", r.max_separation},
+                          {"compare.max_S_over_d", r.max_separation / d},
+                          {"compare.time_of_max_S", r.time_of_max},
+                          {"compare.misfit_over_d", r.misfit},
+                          {"compare.ke_max_dem", r.ke_max_dem},
+                          {"compare.ke_max_bsr", r.ke_max_bsr},
+                          {"compare.ke_max_difference", r.ke_max_difference},
+                          {"compare.ke_rms_difference", r.ke_rms_difference}});
   if (r.fit.status != Status::not_run) {
     p.add("fit.status", std::string(to_string(r.fit.status)));
     p.add("fit.message", r.fit.message);
-    p.add("fit.m0_start", r.fit.m0_start);
-    p.add("fit.m0", r.fit.m0);
-    p.add("fit.misfit_over_d", r.fit.misfit);
+    detail::add_numbers(p, {{"fit.m0_start", r.fit.m0_start}, {"fit.m0", r.fit.m0}, {"fit.misfit_over_d", r.fit.misfit}});
     p.add("fit.iterations", r.fit.iterations);
     p.add("fit.evaluations", static_cast<long long>(r.fit.evaluated_m0.size()));
   }
@@ -388,17 +386,11 @@ RunReport run_compare(const CompareOptions& o) {
     return report;
   }
   report.text = comparison_summary(r);
-  std::error_code ec;
-  std::filesystem::create_directories(o.dir, ec);
-  if (ec) throw IoError("cannot create output directory '" + o.dir + "': " + ec.message());
   Provenance p{"compare", o.command_line, {}, {}};
   describe_bsr(c, r.setup, r.bsr, p);
-  OutputSet set(o.dir, comparison_files());
-  write_comparison(c, r, p, set);
-  set.commit();
-  report.written = set.paths();
-  if (o.plot)
-    for (const auto& png : plot_comparison(c, r, o.dir)) report.written.push_back(png);
+  detail::write_set(
+      report, o.dir, comparison_files(), [&](OutputSet& set) { write_comparison(c, r, p, set); }, o.plot,
+      [&] { return plot_comparison(c, r, o.dir); });
   report.status = r.bsr.status;
   if (r.bsr.status != Status::ok) report.message = "error: BSR run: " + r.bsr.message;
   return report;

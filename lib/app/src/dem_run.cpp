@@ -203,17 +203,11 @@ RunReport run_dem(const DemOptions& o) {
     report.message = "error: " + r.message + "; nothing written";
     return report;
   }
-  std::error_code ec;
-  std::filesystem::create_directories(o.dir, ec);
-  if (ec) throw IoError("cannot create output directory '" + o.dir + "': " + ec.message());
   Provenance p{"dem", o.command_line, {}, {}};
   describe_dem(c, r, p);
-  OutputSet set(o.dir, dem_files());
-  write_dem_outputs(c, r, p, set);
-  set.commit();
-  report.written = set.paths();
-  if (o.plot)
-    for (const auto& png : plot_dem_outputs(c, r, o.dir)) report.written.push_back(png);
+  detail::write_set(
+      report, o.dir, dem_files(), [&](OutputSet& set) { write_dem_outputs(c, r, p, set); }, o.plot,
+      [&] { return plot_dem_outputs(c, r, o.dir); });
   return report;
 }
 

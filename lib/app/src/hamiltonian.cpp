@@ -5,6 +5,7 @@
 #include <memory>
 #include <variant>
 
+#include "rows.hpp"
 #include "tapdyn/core/gnuplot.hpp"
 #include "tapdyn/core/number.hpp"
 
@@ -90,10 +91,7 @@ void write_trajectory(const RunOutput& o, Provenance p, AtomicFile& file) {
     text += ' ';
     append_double(text, o.result.invariants[i].energy);
     append_impulses(text, o.system, o.result.invariants[i]);
-    for (Eigen::Index j = 0; j < o.result.states[i].size(); ++j) {
-      text += ' ';
-      append_double(text, o.result.states[i](j));
-    }
+    detail::append_values(text, o.result.states[i].data(), static_cast<std::size_t>(o.result.states[i].size()));
     text += '\n';
   }
   file.write(text);
@@ -102,22 +100,15 @@ void write_trajectory(const RunOutput& o, Provenance p, AtomicFile& file) {
 void write_invariant_errors(const RunOutput& o, const hamiltonian::InvariantErrors& e,
                             const hamiltonian::InvariantSummary& s, Provenance p, AtomicFile& file) {
   describe(o, p);
-  p.add("max_rel_dH_T", s.max_energy_T);
-  p.add("max_rel_dH_10T", s.max_energy_10T);
-  p.add("ratio_10T_T", s.ratio);
-  p.add("secular_slope", s.slope);
-  p.add("max_rel_linear_impulse", s.max_linear);
-  p.add("max_rel_angular_impulse", s.max_angular);
+  detail::add_numbers(p, {{"max_rel_dH_T", s.max_energy_T},
+                          {"max_rel_dH_10T", s.max_energy_10T},
+                          {"ratio_10T_T", s.ratio},
+                          {"secular_slope", s.slope},
+                          {"max_rel_linear_impulse", s.max_linear},
+                          {"max_rel_angular_impulse", s.max_angular}});
   p.note("columns: relative errors dH/H (signed), |dP|/sum|g||z0|, |dL|/sum|g||z0|^2 (see docs/hamiltonian.md)");
   std::string text = table_header(p, {"t", "rel_dH", "rel_dlinear", "rel_dangular"});
-  for (std::size_t i = 0; i < e.t.size(); ++i) {
-    append_double(text, e.t[i]);
-    for (double x : {e.energy[i], e.linear[i], e.angular[i]}) {
-      text += ' ';
-      append_double(text, x);
-    }
-    text += '\n';
-  }
+  for (std::size_t i = 0; i < e.t.size(); ++i) detail::append_row(text, {e.t[i], e.energy[i], e.linear[i], e.angular[i]});
   file.write(text);
 }
 
