@@ -10,6 +10,7 @@ add_executable(tapdyn
   periodic.cpp
   continue.cpp
   dem.cpp
+  fit.cpp
   bsr.cpp
   compare.cpp
   hamiltonian.cpp
