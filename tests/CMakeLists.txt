@@ -57,7 +57,7 @@ target_compile_definitions(tapdyn_flows_peer_tests PRIVATE TAPDYN_SOURCE_DIR="${
 catch_discover_tests(tapdyn_flows_peer_tests TEST_SPEC "[peer]" TEST_PREFIX "flows.peer."
   PROPERTIES LABELS peer SKIP_REGULAR_EXPRESSION "SKIPPED:")
 tapdyn_add_tests(app
-  SOURCES app/sweep_test.cpp app/scan2d_test.cpp app/merge_test.cpp app/column_map_test.cpp
+  SOURCES app/sweep_test.cpp app/scan2d_test.cpp app/merge_test.cpp app/column_map_test.cpp app/fit_test.cpp
   LIBS tapdyn::app)
 tapdyn_add_tests(tools
   SOURCES tools/cli_test.cpp tools/golden_test.cpp tools/hamiltonian_cli_test.cpp tools/bsr_cli_test.cpp

@@ -618,21 +618,19 @@ FitResult fit_model(const std::string& model, const std::vector<dem::TapSection>
     r.message = "the model could not be evaluated at the final parameters (non-finite residuals or Jacobian)";
     return r;
   }
-  if (g.gsl_status == GSL_EMAXITER) {
-    r.status = FitStatus::not_converged;
-    r.message = "no convergence in " + std::to_string(o.max_iterations) + " iterations";
-    return r;
-  }
   const double rc = correlation_rcond(g.jac);
   const double gnorm = (g.jac.transpose() * g.f).lpNorm<Eigen::Infinity>();
   if (g.gsl_status != GSL_SUCCESS) {
-    // GSL_ENOPROG: no step reduced the cost. At an exact optimum (noise-free data, residuals at
-    // round-off) that is convergence; otherwise not. Accept when the gradient is at the level of
-    // the residuals' own rounding (1e-6 relative to ‖J‖‖f‖, far above ε but far below a real slope).
+    // GSL_ENOPROG (no step reduced the cost) or GSL_EMAXITER with the trust region circling an
+    // optimum whose cost changes only in rounding: accept when the gradient is at the level of the
+    // residuals' own rounding (1e-8 relative to ‖J‖‖f‖, far above ε, far below a real slope).
     const double scale = g.jac.norm() * std::max(g.f.norm(), 1e-300);
-    if (!(gnorm <= 1e-6 * scale)) {
+    if (!(gnorm <= 1e-8 * scale)) {
       r.status = FitStatus::not_converged;
-      r.message = std::string("GSL stopped: ") + gsl_strerror(g.gsl_status) + " (gradient " + format_double(gnorm) + ")";
+      r.message = g.gsl_status == GSL_EMAXITER
+                      ? "no convergence in " + std::to_string(o.max_iterations) + " iterations (gradient " +
+                            format_double(gnorm) + ")"
+                      : std::string("GSL stopped: ") + gsl_strerror(g.gsl_status) + " (gradient " + format_double(gnorm) + ")";
       return r;
     }
   }

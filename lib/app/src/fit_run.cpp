@@ -351,7 +351,6 @@ FitRunSummary run_fit(const FitRunConfig& c, const SectionData& data, Provenance
     cols.push_back(names[j] + "_physical[" + units[j] + "]");
   for (std::size_t k = 0; k < obs.size(); ++k) cols.push_back("rms_" + obs[k] + "[" + obs_units[k] + "]");
   for (const char* n : {"taps_used", "n_residuals", "dof", "reduced_chi2", "iterations"}) cols.emplace_back(n);
-  out.write(table_header(base, cols));
   std::string rows;
   for (std::size_t i = 0; i < sum.fits.size(); ++i) {
     const FitResult& f = sum.fits[i];
@@ -373,7 +372,9 @@ FitRunSummary run_fit(const FitRunConfig& c, const SectionData& data, Provenance
     append_cell(row, static_cast<double>(ok ? f.iterations : 0));
     rows += row + "\n";
   }
-  out.write(rows);
+  // A single fit that failed writes nothing (its numbers are not a result); a sweep writes every
+  // value with its status.
+  if (data.sweep || sum.fits.front().status == FitStatus::converged) out.write(table_header(base, cols) + rows);
 
   // Human-readable summary.
   std::ostringstream s;

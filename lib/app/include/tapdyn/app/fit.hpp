@@ -68,9 +68,9 @@ struct FitOptions {
   /// jitters by ~1e-5 cm and 0.03 cm/s (4.6e-7 cm of reach); a landing column has v ~ −18 cm/s.
   double rest_tolerance_cm = 1e-3;
   int max_iterations = 200;              ///< trust-region iterations before not_converged
-  double xtol = 1e-10;                   ///< GSL test on the relative step |δp| <= xtol (|p| + xtol)
-  double gtol = 1e-12;                   ///< GSL test on the scaled gradient
-  double ftol = 1e-14;                   ///< GSL test on the relative change of the cost
+  double xtol = 1e-8;                    ///< GSL test on the relative step |δp| <= xtol (|p| + xtol); GSL's suggested 1e-8
+  double gtol = 1e-8;                    ///< GSL test on the scaled gradient ‖Jᵀf‖∞ <= gtol max(½‖f‖², 1)
+  double ftol = 0.0;                     ///< GSL's test on the cost change (unused by GSL 2.7's driver)
   /// Singular if the reciprocal condition number of J (rcond of JᵀJ's Cholesky factor) is below
   /// this: with ε = 2.2e-16 and finite-difference Jacobians good to ~√ε, 1e-10 on JᵀJ is the level
   /// at which the smallest direction is noise.
@@ -183,7 +183,9 @@ struct FitRunSummary {
   std::string text;                     ///< human-readable summary (stdout)
   bool sweep = false;
 };
-/// Throws InvalidArgument for bad input (before writing anything). The caller commits `out`.
+/// Throws InvalidArgument for bad input (before writing anything). Writes the table to `out` for a
+/// sweep (every value, with its status) or a converged single fit; nothing for a single fit that
+/// failed (its status is in the summary). The caller commits `out`.
 FitRunSummary run_fit(const FitRunConfig& c, const SectionData& data, Provenance base, AtomicFile& out);
 /// Picture of a fit file: each fitted parameter against the sweep value with error bars, and its
 /// physical counterpart (a single fit: the parameters with error bars).
