@@ -226,7 +226,7 @@ TEST_CASE("fit: com-map and Holmes standard errors cover the truth at 95 % over 
 TEST_CASE("fit: tapped-ball standard errors cover the truth at 95 % over 25 seeds", "[physics]") {
   // Fewer seeds than the maps (each fit evaluates the exact tap map some 10⁴ times): the band for
   // S = 25 is 23.75 ± 3·1.09 → [21, 25], which still catches errors off by a factor 2 (coverage
-  // 0.66: 16.5 expected); the full 200 seeds run in the slow tier below.
+  // 0.66: 16.5 expected); 20 taps each; the full 200 seeds of 40 taps run in the slow tier below.
   const double sigma[4] = {0.002, 0.05, 0.002, 0.05};  // cm, cm/s, 1, cm/s
   const int seeds = 25;
   const Band band = coverage_band(seeds);
@@ -235,11 +235,11 @@ TEST_CASE("fit: tapped-ball standard errors cover the truth at 95 % over 25 seed
   tapdyn::maps::TappedBallMap m1;
   m1.a = 0.15, m1.tau = 0.05, m1.period = 0.1, m1.g = 981.0, m1.e = 0.5, m1.min_flight = 0.0;
   for (int s = 0; s < seeds; ++s) {
-    const FitResult r = tapdyn::app::fit_model("tapped-ball-2e", ball_taps(m2, 40, sigma, 100 + s), ball_options());
+    const FitResult r = tapdyn::app::fit_model("tapped-ball-2e", ball_taps(m2, 20, sigma, 100 + s), ball_options());
     REQUIRE(r.status == FitStatus::converged);
     e_in += std::abs(value_of(r, "e") - 0.3) < 1.96 * se_of(r, "e");
     el_in += std::abs(value_of(r, "e_launch") - 0.85) < 1.96 * se_of(r, "e_launch");
-    const FitResult r1 = tapdyn::app::fit_model("tapped-ball", ball_taps(m1, 40, sigma, 900 + s), ball_options());
+    const FitResult r1 = tapdyn::app::fit_model("tapped-ball", ball_taps(m1, 20, sigma, 900 + s), ball_options());
     REQUIRE(r1.status == FitStatus::converged);
     b_in += std::abs(value_of(r1, "e") - 0.5) < 1.96 * se_of(r1, "e");
   }

@@ -521,9 +521,11 @@ FitResult fit_model(const std::string& model, const std::vector<dem::TapSection>
     if (pr.ev.defined(taps, i)) pr.steps.push_back(i);
   const std::size_t m = pr.ev.obs.size(), p = su.fitted.size();
   const std::size_t n = pr.steps.size() * m;
-  if (n <= p) {
-    // dof >= 1 is needed for s² = χ²/dof; each step gives m residuals and reads span() taps.
-    const std::size_t steps_needed = (p + 1 + m - 1) / m;
+  // dof >= 1 for s² = χ²/dof, and, when a σ is estimated from the steps' scatter, more steps than
+  // parameters (with steps <= p the residuals of an observable can vanish by construction).
+  const bool estimating = o.sigma.size() < m;
+  const std::size_t steps_needed = std::max((p + 1 + m - 1) / m, estimating ? p + 1 : std::size_t{1});
+  if (pr.steps.size() < steps_needed) {
     const std::size_t taps_needed = steps_needed + static_cast<std::size_t>(pr.ev.span()) - 1;
     throw InvalidArgument("fit: " + std::to_string(pr.steps.size()) + " usable steps (" + std::to_string(n) +
                           " residuals) for " + std::to_string(p) + " fitted parameters of " + model + "; needs at least " +
@@ -569,6 +571,16 @@ FitResult fit_model(const std::string& model, const std::vector<dem::TapSection>
       pr.sigma[k] = sd > 0.0 ? sd : 1.0;
     }
   }
+  // The resolution of the tapped ball's state: a start state is snapped to rest when its reach is
+  // below rest_tolerance_cm, so the next state cannot be predicted better than that in h, nor than
+  // √(2 g rest_tolerance) in v (0.0014 cm, 1.4 cm/s at the defaults). An estimated σ is never set
+  // below it: a settled column's jitter (~1e-5 cm) would otherwise weigh h_next 10⁴ times more.
+  std::vector<double> floor(m, 0.0);
+  for (std::size_t k = 0; k < m; ++k) {
+    if (r.observables[k] == "h_next") floor[k] = o.rest_tolerance_cm;
+    if (r.observables[k] == "v_next" && (d.kind == Kind::tapped_ball || d.kind == Kind::tapped_ball_2e))
+      floor[k] = std::sqrt(2 * o.physical.g_cm_s2 * o.rest_tolerance_cm);
+  }
   GslFit g = run_gsl(pr, r.initial, o);
   const bool estimate = std::find(known.begin(), known.end(), false) != known.end();
   if (estimate && g.finite) {
@@ -583,7 +595,7 @@ FitResult fit_model(const std::string& model, const std::vector<dem::TapSection>
         ss += d0 * d0;
       }
       const double rms = std::sqrt(ss / static_cast<double>(pr.steps.size()));
-      if (rms > 0.0) pr.sigma[k] = rms;  // an exactly reproduced observable keeps its first-stage scale
+      if (rms > 0.0) pr.sigma[k] = std::max(rms, floor[k]);  // an exactly reproduced observable keeps its first-stage scale
     }
     g = run_gsl(pr, g.x, o);
   }
@@ -644,6 +656,45 @@ FitResult fit_model(const std::string& model, const std::vector<dem::TapSection>
                 (which.empty() ? std::string("; the fitted parameters are not separately identified by these taps")
                                : "; the residuals do not depend on " + which + " at the optimum");
     return r;
+  }
+  // Kinks: the tapped-ball maps are piecewise smooth (a bounce more or less before the next tap, a
+  // take-off or not); an optimum on such a boundary has one-sided derivatives that differ, and
+  // (JᵀJ)⁻¹ from central differences means nothing there. Compare forward and backward differences
+  // of the weighted residuals (step 1e-6 relative: well above the residuals' rounding, below any
+  // parameter's scale) and refuse standard errors when a column differs by more than 10 %.
+  {
+    std::vector<double> x = g.x;
+    gsl_vector* xv = gsl_vector_alloc(p);
+    gsl_vector* fp = gsl_vector_alloc(n);
+    gsl_vector* fm = gsl_vector_alloc(n);
+    std::string kinked;
+    for (std::size_t j = 0; j < p; ++j) {
+      const double h = 1e-6 * std::max(1.0, std::abs(x[j]));
+      auto eval = [&](double dx, gsl_vector* f) {
+        for (std::size_t q = 0; q < p; ++q) gsl_vector_set(xv, q, x[q] + (q == j ? dx : 0.0));
+        residual_f(xv, &pr, f);
+      };
+      eval(h, fp);
+      eval(-h, fm);
+      double fwd = 0.0, bwd = 0.0, diff = 0.0;
+      for (std::size_t i = 0; i < n; ++i) {
+        const double f0 = g.f(static_cast<Eigen::Index>(i));
+        const double a = (gsl_vector_get(fp, i) - f0) / h, b = (f0 - gsl_vector_get(fm, i)) / h;
+        fwd += a * a, bwd += b * b, diff += (a - b) * (a - b);
+      }
+      if (std::sqrt(diff) > 0.1 * std::max(std::sqrt(fwd), std::sqrt(bwd)))
+        kinked += (kinked.empty() ? "" : ", ") + r.names[j];
+    }
+    gsl_vector_free(xv);
+    gsl_vector_free(fp);
+    gsl_vector_free(fm);
+    if (!kinked.empty()) {
+      r.status = FitStatus::singular;
+      r.message = "the residuals are not differentiable at the optimum in " + kinked +
+                  " (one-sided derivatives differ by > 10 %: the model switches regime there, e.g. a bounce more "
+                  "or less before the next tap); no standard errors";
+      return r;
+    }
   }
   r.covariance = r.reduced_chi2 * g.jtj_inv;
   for (std::size_t j = 0; j < p; ++j)

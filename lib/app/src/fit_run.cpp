@@ -248,6 +248,7 @@ FitRunSummary run_fit(const FitRunConfig& c, const SectionData& data, Provenance
   if (c.skip < 0) throw InvalidArgument("--skip = " + std::to_string(c.skip) + "; must be >= 0");
   FitRunSummary sum;
   sum.sweep = data.sweep;
+  sum.param_label = data.param + " (" + data.param_unit + ")";
   std::vector<FitPhysical> phys;
   std::vector<std::vector<dem::TapSection>> sets;
   for (const auto& g : data.groups) {
@@ -431,11 +432,10 @@ void plot_fit(const std::string& data, const std::string& png, const FitRunSumma
                       ph = std::to_string(off + 2 + 2 * p + j), st = std::to_string(off + 1);
     g += "set ylabel " + gnuplot_quote(names[j] + " (" + units[j] + ")") + "\n";
     if (s.sweep) {
-      g += "set xlabel " + gnuplot_quote("sweep value (column 1 of the fit file)") + "\n";
+      g += "set xlabel " + gnuplot_quote(s.param_label) + "\n";
       g += "set offsets graph 0.03, graph 0.03, graph 0.05, graph 0.05\n";
       g += "plot " + gnuplot_quote(data) + " using 1:($" + st + " == 0 ? $" + pc + " : 1/0):" + se +
-           " with yerrorbars pt 7 ps 0.8 lc rgb '#102040' title 'fitted (+- 1 std error)', '' using 1:($" + st +
-           " == 0 ? $" + ph + " : 1/0) with linespoints pt 6 lc rgb '#c03020' title 'physical counterpart'\n";
+           " with yerrorbars pt 7 ps 0.8 lc rgb '#102040' title 'fitted (+- 1 std error; converged values)', '' using 1:" + ph + " with linespoints pt 6 lc rgb '#c03020' title 'physical counterpart'\n";
     } else {
       g += "set xrange [-0.5:1.5]\nset xtics ('fitted' 0, 'physical' 1)\nunset xlabel\n";
       g += "plot " + gnuplot_quote(data) + " using (0):($" + st + " == 0 ? $" + pc + " : 1/0):" + se +

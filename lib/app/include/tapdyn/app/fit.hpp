@@ -21,7 +21,7 @@ namespace tapdyn::app {
 enum class FitStatus : int {
   converged = 0,      ///< GSL's test on the step, gradient or cost was met; standard errors meaningful
   not_converged = 1,  ///< iteration limit reached, or GSL could not take a step (the numbers are not a result)
-  singular = 2,       ///< converged but JᵀJ is (numerically) singular: some parameter is not identified by the data
+  singular = 2,       ///< JᵀJ is (numerically) singular, or the residuals have a kink at the optimum: no standard errors
   too_few = 3,        ///< fewer residuals than fitted parameters (sweep rows only; a single fit throws)
 };
 std::string_view to_string(FitStatus s);
@@ -182,6 +182,7 @@ struct FitRunSummary {
   std::vector<ScalingLine> scaling;     ///< sweep files: per fitted parameter with a counterpart
   std::string text;                     ///< human-readable summary (stdout)
   bool sweep = false;
+  std::string param_label;              ///< the sweep value's axis label, e.g. "amplitude (cm)"
 };
 /// Throws InvalidArgument for bad input (before writing anything). Writes the table to `out` for a
 /// sweep (every value, with its status) or a converged single fit; nothing for a single fit that
