@@ -426,7 +426,7 @@ void plot_fit(const std::string& data, const std::string& png, const FitRunSumma
   const int off = s.sweep ? 1 : 0;  // column offset of the sweep value
   std::string g = "set datafile commentschars '#'\n";
   g += "set multiplot layout " + std::to_string(p) + ",1 title " + gnuplot_quote(title) + "\n";
-  g += "set key top left\nset grid\n";
+  g += "set termoption noenhanced\nset key below\nset grid\n";
   for (std::size_t j = 0; j < p; ++j) {
     const std::string pc = std::to_string(off + 2 + j), se = std::to_string(off + 2 + p + j),
                       ph = std::to_string(off + 2 + 2 * p + j), st = std::to_string(off + 1);
