@@ -138,28 +138,25 @@ TEST_CASE("fit: noise-free com-map and Holmes chains recover the parameters to r
   const FitPhysical ph = synthetic_physical();
   FitOptions o;
   o.physical = ph;
-  {
-    tapdyn::maps::ComMap m;
-    m.rho = 0.8, m.gamma = 10.0, m.period = pi * ph.T_s / ph.tau_s;  // chaotic and bounded over 300 steps
-    const auto taps = impact_chain(m, m.period, com_v_unit(ph), {1.5, 1.1}, 300, 0.0, 0.0, 1);
-    const FitResult r = tapdyn::app::fit_model("com-map", taps, o);
-    CAPTURE(r.message);
-    // A linear least-squares problem in (rho, gamma) with exact data: the optimum is the truth up to
-    // the rounding of the data mapping (θ/P·P, v/unit·unit: a few ulp) amplified by cond(J) ~ 10.
+  tapdyn::maps::ComMap cm;
+  cm.rho = 0.8, cm.gamma = 10.0, cm.period = pi * ph.T_s / ph.tau_s;  // chaotic and bounded over 300 steps
+  tapdyn::maps::HolmesMap hm;
+  hm.alpha = 0.8, hm.gamma = 10.0;
+  const struct {
+    const char* model;
+    const char* restitution;
+    std::vector<TapSection> taps;
+  } cases[] = {{"com-map", "rho", impact_chain(cm, cm.period, com_v_unit(ph), {1.5, 1.1}, 300, 0.0, 0.0, 1)},
+               {"holmes", "alpha", impact_chain(hm, 2 * pi, holmes_v_unit(ph), {0.7, 1.4}, 300, 0.0, 0.0, 1)}};
+  for (const auto& c : cases) {
+    const FitResult r = tapdyn::app::fit_model(c.model, c.taps, o);
+    CAPTURE(c.model, r.message);
+    // Linear least squares in (ρ or α, γ) with exact data: the optimum is the truth up to the
+    // rounding of the data mapping (θ/P·P, v/unit·unit: a few ulp) amplified by cond(J) ~ 10.
     REQUIRE(r.status == FitStatus::converged);
-    CHECK_THAT(value_of(r, "rho"), WithinAbs(0.8, 1e-10));
+    CHECK_THAT(value_of(r, c.restitution), WithinAbs(0.8, 1e-10));
     CHECK_THAT(value_of(r, "gamma"), WithinAbs(10.0, 1e-9));
     CHECK(r.rms[1] < 1e-10);
-  }
-  {
-    tapdyn::maps::HolmesMap m;
-    m.alpha = 0.8, m.gamma = 10.0;
-    const auto taps = impact_chain(m, 2 * pi, holmes_v_unit(ph), {0.7, 1.4}, 300, 0.0, 0.0, 1);
-    const FitResult r = tapdyn::app::fit_model("holmes", taps, o);
-    CAPTURE(r.message);
-    REQUIRE(r.status == FitStatus::converged);
-    CHECK_THAT(value_of(r, "alpha"), WithinAbs(0.8, 1e-10));
-    CHECK_THAT(value_of(r, "gamma"), WithinAbs(10.0, 1e-9));
   }
 }
 

@@ -64,15 +64,7 @@ TEST_CASE("fit bad input: one line on stderr, exit 2, no output file", "[unit]")
       {"fit --model tapped-ball --input " + taps + " --observables rise,apex", "'apex' is not an observable"},
       {"fit --model tapped-ball --input " + d.file("missing.dat"), "missing.dat"},
   };
-  for (const auto& c : cases) {
-    CAPTURE(c.args);
-    const auto r = run_tapdyn(c.args + " -o '" + out + "'");
-    CAPTURE(r.err);
-    CHECK(r.status == 2);
-    CHECK(r.err_lines() == 1);
-    CHECK(r.err.find(c.says) != std::string::npos);
-    CHECK_FALSE(fs::exists(out));
-  }
+  for (const auto& c : cases) tapdyn::testing::check_bad_input(c.args, c.says, out);
 }
 
 TEST_CASE("fit of a short DEM run of the Fig. 5 column", "[physics]") {

@@ -50,15 +50,7 @@ TEST_CASE("hamiltonian: bad input is one line, exit 2, no file", "[unit]") {
       {"invariants --tolerance 0", "tolerance = 0"},
       {"hamiltonian --bogus", "bogus"},
   };
-  for (const auto& c : cases) {
-    CAPTURE(c.args);
-    const auto r = run_tapdyn(c.args + " -o '" + out + "'");
-    CAPTURE(r.err);
-    CHECK(r.status == 2);
-    CHECK(r.err_lines() == 1);
-    CHECK(r.err.find(c.says) != std::string::npos);
-    CHECK_FALSE(fs::exists(out));
-  }
+  for (const auto& c : cases) tapdyn::testing::check_bad_input(c.args, c.says, out);
 }
 
 TEST_CASE("hamiltonian writes the trajectory with provenance and invariants", "[unit]") {

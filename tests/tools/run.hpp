@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include "support/catch.hpp"
+
 namespace tapdyn::testing {
 
 struct RunResult {
@@ -44,6 +46,18 @@ inline RunResult run_tapdyn(const std::string& args) {
   std::filesystem::remove(out);
   std::filesystem::remove(err);
   return r;
+}
+
+/// The bad-input contract (docs/design.md): `args` with `-o 'out'` appended exits 2 with one line on
+/// stderr that contains `says`, and leaves no file at `out`.
+inline void check_bad_input(const std::string& args, const std::string& says, const std::string& out) {
+  CAPTURE(args);
+  const RunResult r = run_tapdyn(args + " -o '" + out + "'");
+  CAPTURE(r.err);
+  CHECK(r.status == 2);
+  CHECK(r.err_lines() == 1);
+  CHECK(r.err.find(says) != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(out));
 }
 
 }  // namespace tapdyn::testing

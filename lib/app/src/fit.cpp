@@ -49,7 +49,6 @@ struct ModelDef {
   Kind kind;
   std::vector<ParamDef> params;
   std::vector<ObsDef> observables;
-  int taps_per_step;  ///< taps a step reads (the step n → n+1 of the tapped ball reads n and n+1)
 };
 
 // Evaluation domains. e < 1 strictly: the bounces on the resting floor are summed as a geometric
@@ -60,31 +59,24 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 const ModelDef& model_def(const std::string& name) {
   static const ModelDef com{Kind::com_map,
                             {{"rho", "1", -inf, inf, true}, {"gamma", "1", -inf, inf, true}, {"P", "rad", 1e-12, inf, false}},
-                            {{"theta_next", "rad"}, {"v_next", "1"}},
-                            3};
+                            {{"theta_next", "rad"}, {"v_next", "1"}}};
   static const ModelDef holmes{Kind::holmes,
                                {{"alpha", "1", -inf, inf, true}, {"gamma", "1", -inf, inf, true}},
-                               {{"phi_next", "rad"}, {"v_next", "1"}},
-                               3};
+                               {{"phi_next", "rad"}, {"v_next", "1"}}};
   static const std::vector<ObsDef> ball_obs{{"rise", "cm"},     {"v_takeoff", "cm/s"}, {"phase_impact", "1"},
                                             {"v_impact", "cm/s"}, {"h_next", "cm"},      {"v_next", "cm/s"}};
-  static const ModelDef ball{Kind::tapped_ball,
-                             {{"e", "1", e_lo, e_hi, true},
-                              {"a_cm", "cm", 1e-9, inf, false},
-                              {"tau_s", "s", 1e-9, inf, false},
-                              {"T_s", "s", 1e-9, inf, false},
-                              {"g_cm_s2", "cm/s^2", 1e-9, inf, false}},
-                             ball_obs,
-                             2};
-  static const ModelDef ball2{Kind::tapped_ball_2e,
-                              {{"e", "1", e_lo, e_hi, true},
-                               {"e_launch", "1", 0.0, 1.0, true},
-                               {"a_cm", "cm", 1e-9, inf, false},
-                               {"tau_s", "s", 1e-9, inf, false},
-                               {"T_s", "s", 1e-9, inf, false},
-                               {"g_cm_s2", "cm/s^2", 1e-9, inf, false}},
-                              ball_obs,
-                              2};
+  // The tap, fixed from the case unless --free: the tapped balls' parameters after the restitutions.
+  static const std::vector<ParamDef> tap{{"a_cm", "cm", 1e-9, inf, false},
+                                         {"tau_s", "s", 1e-9, inf, false},
+                                         {"T_s", "s", 1e-9, inf, false},
+                                         {"g_cm_s2", "cm/s^2", 1e-9, inf, false}};
+  auto with_tap = [](std::vector<ParamDef> p) {
+    p.insert(p.end(), tap.begin(), tap.end());
+    return p;
+  };
+  static const ModelDef ball{Kind::tapped_ball, with_tap({{"e", "1", e_lo, e_hi, true}}), ball_obs};
+  static const ModelDef ball2{
+      Kind::tapped_ball_2e, with_tap({{"e", "1", e_lo, e_hi, true}, {"e_launch", "1", 0.0, 1.0, true}}), ball_obs};
   check_fit_model(name);
   if (name == "com-map") return com;
   if (name == "holmes") return holmes;
