@@ -21,24 +21,25 @@ cli::Subcommand add_fit(CLI::App& app) {
   };
   auto f = std::make_shared<Flags>();
   auto* sub = app.add_subcommand("fit", "Fit a reduced model (com-map, holmes, tapped-ball, tapped-ball-2e) to DEM section data");
-  sub->footer(
-      "Examples:\n"
-      "  tapdyn fit --model tapped-ball-2e --input out/fig5/taps.dat -o fit.dat\n"
-      "  tapdyn fit --model com-map --input sweep.dat --skip 20 -o fit.dat --plot fit.png\n"
-      "Input: taps.dat of tapdyn dem, or a tapdyn sweep --system dem-column file (one fit per sweep value).\n"
-      "Fitted by one-step (tap-to-tap) residuals, GSL multifit_nlinear (trust region, Levenberg-Marquardt):\n"
-      "  com-map: rho, gamma (P = pi T/tau fixed). State per tap: theta = P*phase_impact (rad), v = 2 omega V N/g with\n"
-      "    omega = pi/tau and V = -v_impact of the next tap (the published scaling, g* = g/N); observables theta_next (rad), v_next (1)\n"
-      "  holmes: alpha, gamma. phi = 2 pi phase_impact, v = 2 Omega V/g, Omega = 2 pi/T; observables phi_next (rad), v_next (1)\n"
-      "  tapped-ball: e; tapped-ball-2e: e, e_launch (a_cm, tau_s, T_s, g_cm_s2 fixed; --free a_cm fits an effective\n"
-      "    amplitude). State at a tap's start: h = com_y_start - rest height (cm), v = com_v_start (cm/s); observables\n"
-      "    rise (cm), v_takeoff (cm/s), phase_impact (1), v_impact (cm/s), h_next (cm), v_next (cm/s)\n"
-      "Fixed physical parameters come from the input's header (the DEM case); --set KEY=VALUE overrides them, in the\n"
-      "DEM's units with the unit in the key: a_cm (cm), tau_s (s), T_s (s), g_cm_s2 (cm/s^2), e, N, min_flight_s (s).\n"
-      "A unit-less key (a, tau, T, g, omega) is refused: the com-map's SI amplitude a (m) is a_cm/100.\n"
-      "Output: one row per sweep value (or one row): status, parameters, standard errors, physical counterparts,\n"
-      "residual RMS per observable, taps used, dof; the header and stdout state how the effective parameters scale\n"
-      "with the physical ones. Exit 1 if a single fit does not converge or is singular; 2 on bad input.");
+  // The footer is --help's description of the models' data mapping (docs/methods/fit.md).
+  static constexpr const char* footer = R"(Examples:
+  tapdyn fit --model tapped-ball-2e --input out/fig5/taps.dat -o fit.dat
+  tapdyn fit --model com-map --input sweep.dat --skip 20 -o fit.dat --plot fit.png
+Input: taps.dat of tapdyn dem, or a tapdyn sweep --system dem-column file (one fit per sweep value).
+Fitted by one-step (tap-to-tap) residuals, GSL multifit_nlinear (trust region, Levenberg-Marquardt):
+  com-map: rho, gamma (P = pi T/tau fixed). State per tap: theta = P*phase_impact (rad), v = 2 omega V N/g with
+    omega = pi/tau and V = -v_impact of the next tap (the published scaling, g* = g/N); observables theta_next (rad), v_next (1)
+  holmes: alpha, gamma. phi = 2 pi phase_impact, v = 2 Omega V/g, Omega = 2 pi/T; observables phi_next (rad), v_next (1)
+  tapped-ball: e; tapped-ball-2e: e, e_launch (a_cm, tau_s, T_s, g_cm_s2 fixed; --free a_cm fits an effective
+    amplitude). State at a tap's start: h = com_y_start - rest height (cm), v = com_v_start (cm/s); observables
+    rise (cm), v_takeoff (cm/s), phase_impact (1), v_impact (cm/s), h_next (cm), v_next (cm/s)
+Fixed physical parameters come from the input's header (the DEM case); --set KEY=VALUE overrides them, in the
+DEM's units with the unit in the key: a_cm (cm), tau_s (s), T_s (s), g_cm_s2 (cm/s^2), e, N, min_flight_s (s).
+A unit-less key (a, tau, T, g, omega) is refused: the com-map's SI amplitude a (m) is a_cm/100.
+Output: one row per sweep value (or one row): status, parameters, standard errors, physical counterparts,
+residual RMS per observable, taps used, dof; the header and stdout state how the effective parameters scale
+with the physical ones. Exit 1 if a single fit does not converge or is singular; 2 on bad input.)";
+  sub->footer(footer);
   sub->add_option("--model", f->model, "reduced model: com-map, holmes, tapped-ball, tapped-ball-2e")->required()->type_name("NAME");
   sub->add_option("--input", f->input, "section data: taps.dat (tapdyn dem) or a dem-column sweep file")->required()->type_name("FILE");
   sub->add_option("-o,--output", f->output, "fit table ('-' for stdout)")->default_str("-")->type_name("FILE");

@@ -72,13 +72,5 @@ TEST_CASE("bihamiltonian: bad input is one line, exit 2, no file", "[unit]") {
       {"--system kdv --quadratic-half 0.6", "--quadratic-half applies to --system toda only"},
       {"--bogus", "bogus"},
   };
-  for (const auto& c : cases) {
-    CAPTURE(c.args);
-    const auto r = run_tapdyn("bihamiltonian " + c.args + " -o '" + out + "'");
-    CAPTURE(r.err);
-    CHECK(r.status == 2);
-    CHECK(r.err_lines() == 1);
-    CHECK(r.err.find(c.says) != std::string::npos);
-    CHECK_FALSE(fs::exists(out));
-  }
+  for (const auto& c : cases) tapdyn::testing::check_bad_input("bihamiltonian " + c.args, c.says, out);
 }

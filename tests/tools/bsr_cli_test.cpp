@@ -68,14 +68,7 @@ TEST_CASE("tapdyn compare and tapdyn bsr: bad input is one line, exit 2, nothing
   for (const char* sub : {"compare", "bsr"}) {
     for (const auto& c : cases) {
       const std::string out = d.file(std::string(sub) + "_out");
-      const std::string args = std::string(sub) + small + c.args + " -o '" + out + "'";
-      CAPTURE(args);
-      const auto r = run_tapdyn(args);
-      CAPTURE(r.err);
-      CHECK(r.status == 2);
-      CHECK(r.err_lines() == 1);
-      CHECK(r.err.find(c.says) != std::string::npos);
-      CHECK_FALSE(fs::exists(out));
+      tapdyn::testing::check_bad_input(std::string(sub) + small + c.args, c.says, out);
     }
   }
   const auto f = run_tapdyn("compare" + tiny + " --fit-m0 --fit-low 2 -o '" + d.file("fit") + "'");

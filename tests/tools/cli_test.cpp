@@ -34,7 +34,6 @@ TEST_CASE("every subcommand has --help, exiting 0", "[unit]") {
 TEST_CASE("bad input: one line on stderr, exit 2, no output file", "[unit]") {
   TempDir d("cli_bad");
   const std::string out = d.file("out.dat");
-  const std::string o = " -o '" + out + "'";
   struct Case {
     const char* args;
     const char* says;
@@ -61,15 +60,7 @@ TEST_CASE("bad input: one line on stderr, exit 2, no output file", "[unit]") {
       {"scan2d --system henon --param a=0:1:3 --param2 b=0:1:0", "COUNT = 0"},
       {"orbit --system logistic --set r=5", "r = 5"},
   };
-  for (const auto& c : cases) {
-    CAPTURE(c.args);
-    const auto r = run_tapdyn(std::string(c.args) + o);
-    CAPTURE(r.err);
-    CHECK(r.status == 2);
-    CHECK(r.err_lines() == 1);
-    CHECK(r.err.find(c.says) != std::string::npos);
-    CHECK_FALSE(fs::exists(out));
-  }
+  for (const auto& c : cases) tapdyn::testing::check_bad_input(c.args, c.says, out);
   for (const auto& e : fs::directory_iterator(d.path)) FAIL("stray file " << e.path());
 }
 

@@ -122,15 +122,7 @@ TEST_CASE("poincare bad input: one line, exit 2, no file", "[unit]") {
       {"lyapunov --system lorenz --time 10 --interval 10", "fewer QR intervals than --blocks"},
       {"lyapunov --system lorenz --time 10 --transient 1 --interval 1e-200", "more than 1e9 QR intervals"},
   };
-  for (const auto& c : cases) {
-    CAPTURE(c.args);
-    const auto r = run_tapdyn(std::string(c.args) + " -o '" + out + "'");
-    CAPTURE(r.err);
-    CHECK(r.status == 2);
-    CHECK(r.err_lines() == 1);
-    CHECK(r.err.find(c.says) != std::string::npos);
-    CHECK_FALSE(fs::exists(out));
-  }
+  for (const auto& c : cases) tapdyn::testing::check_bad_input(c.args, c.says, out);
   for (const auto& e : fs::directory_iterator(d.path)) FAIL("stray file " << e.path());
 }
 
