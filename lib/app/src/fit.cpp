@@ -19,7 +19,7 @@
 #include "tapdyn/core/system.hpp"
 #include "tapdyn/core/wrap.hpp"
 #include "tapdyn/dem/case.hpp"
-#include "tapdyn/dem/output.hpp"
+#include "tapdyn/app/dem_run.hpp"
 #include "tapdyn/maps/com_map.hpp"
 #include "tapdyn/maps/holmes.hpp"
 #include "tapdyn/maps/tapped_ball.hpp"

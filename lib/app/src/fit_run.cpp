@@ -14,7 +14,7 @@
 #include "tapdyn/core/gnuplot.hpp"
 #include "tapdyn/core/number.hpp"
 #include "tapdyn/dem/case.hpp"
-#include "tapdyn/dem/output.hpp"
+#include "tapdyn/app/dem_run.hpp"
 
 namespace tapdyn::app {
 
@@ -101,7 +101,7 @@ void append_cell(std::string& row, double v) {
 
 SectionData read_section_data(const std::string& path) {
   const TableText t = read_table_text(path);
-  const std::vector<std::string> sc = dem::section_columns();
+  const std::vector<std::string> sc = dem_section_columns();
   SectionData d;
   d.path = path;
   const std::string not_sections = "--input " + path + ": not section data (a taps.dat of tapdyn dem or a dem-column "
