@@ -6,8 +6,8 @@
 # target tapdyn::<module>, installed and exported.
 add_subdirectory(core)
 add_subdirectory(maps)
-add_subdirectory(flows)
 add_subdirectory(analysis)
+add_subdirectory(flows)
 add_subdirectory(dem)
 add_subdirectory(hamiltonian)
 add_subdirectory(bsr)

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
 tapdyn_add_module(analysis
-  SOURCES src/validate.cpp src/periodic.cpp src/root.cpp src/correlation_dimension.cpp
+  SOURCES src/validate.cpp src/periodic.cpp src/continuation.cpp src/correlation_dimension.cpp
   PUBLIC tapdyn::core
   PRIVATE CGAL::CGAL)

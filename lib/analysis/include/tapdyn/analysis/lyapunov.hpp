@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "tapdyn/analysis/orbit.hpp"
+#include "tapdyn/analysis/qr_spectrum.hpp"
 #include "tapdyn/core/jacobian.hpp"
 
 namespace tapdyn::analysis {
@@ -49,15 +50,11 @@ struct LyapunovResult {
 /// partial sums are non-negative. J. L. Kaplan, J. A. Yorke, Lect. Notes Math. 730, 204 (1979).
 double kaplan_yorke_dimension(const Eigen::VectorXd& exponents);
 
-/// Lyapunov spectrum of `map` from `x0`: the tangent frame Q (d×k) is advanced by the
-/// Jacobian and re-orthonormalised by Householder QR every step, and λ_i is the average
-/// of ln|R_ii| (Benettin, Galgani, Giorgilli, Strelcyn, Meccanica 15, 9 (1980);
-/// Eckmann & Ruelle, Rev. Mod. Phys. 57, 617 (1985)). Householder QR keeps Q orthogonal
-/// to round-off where Gram–Schmidt loses orthogonality for strongly contracting maps.
-/// The standard error is the standard deviation of block means over √blocks.
-/// Exact identity used in tests: Σ_{i<=d} ln|R_ii| = ln|det J| at every step.
-/// The QR stays in the header: it works on d×k fixed-size matrices with no heap
-/// allocation, which a non-template function over dynamic matrices would add per step.
+/// Lyapunov spectrum of `map` from `x0`: qr_spectrum (Benettin's QR method, Householder)
+/// over the map's tangent step, the frame Q (d×k) multiplied by the Jacobian each iteration;
+/// λ_i is the average of ln|R_ii| per iteration. The standard error is the standard deviation
+/// of block means over √blocks. Exact identity used in tests: Σ_{i<=d} ln|R_ii| = ln|det J|
+/// at every step.
 template <iterated_map M>
 LyapunovResult lyapunov_spectrum(const M& map, const state_t<M>& x0, const LyapunovOptions& opt = {}) {
   constexpr int d = dimension_v<M>;
@@ -68,15 +65,9 @@ LyapunovResult lyapunov_spectrum(const M& map, const state_t<M>& x0, const Lyapu
   LyapunovResult r;
   r.jacobian = jacobian_source<M>();
   State x = x0;
-  Frame q = Frame::Identity(d, k);
-  Eigen::VectorXd sum = Eigen::VectorXd::Zero(k), block_sum = Eigen::VectorXd::Zero(k);
-  std::vector<Eigen::VectorXd>& block_means = r.block_means;
-  const long long block_len = opt.iterations / opt.blocks;
-  long long in_block = 0;
   double log_det_sum = 0.0;
-  Eigen::HouseholderQR<Frame> qr(d, k);
-  const long long total = opt.transient + opt.iterations;
-  for (long long n = 0; n < total; ++n) {
+  // The tangent step of a map: one iteration, the frame multiplied by J(x).
+  const auto step = [&](long long n, Frame& q) {
     const jacobian_t<M> j = jacobian(map, x);
     const State y = map(x);
     ++r.iterations;
@@ -84,44 +75,25 @@ LyapunovResult lyapunov_spectrum(const M& map, const state_t<M>& x0, const Lyapu
       r.status = s == Status::ok ? Status::non_finite : s;
       r.message = std::string(r.status == Status::escaped ? "orbit escaped" : "orbit or Jacobian became non-finite") +
                   " at iteration " + std::to_string(n + 1);
-      return r;
+      return r.status;
     }
     x = y;
     const Frame jq = j * q;
-    qr.compute(jq);
-    q = qr.householderQ() * Frame::Identity(d, k);
-    if (n < opt.transient) continue;
-    bool degenerate = false;
-    for (int i = 0; i < k; ++i) {
-      const double rii = std::abs(qr.matrixQR()(i, i));
-      if (!(rii > 0.0)) degenerate = true;
-      const double l = std::log(rii);
-      sum(i) += l;
-      block_sum(i) += l;
-    }
-    if (degenerate) {
-      r.status = Status::non_finite;
-      r.message = "tangent map is singular on the orbit at iteration " + std::to_string(n + 1) +
-                  " (an exponent is -inf, e.g. a superstable orbit)";
-      return r;
-    }
-    log_det_sum += std::log(std::abs(j.determinant()));
-    if (++in_block == block_len && static_cast<int>(block_means.size()) < opt.blocks) {
-      block_means.push_back(block_sum / static_cast<double>(block_len));
-      block_sum.setZero();
-      in_block = 0;
-    }
+    q = jq;
+    if (n >= opt.transient) log_det_sum += std::log(std::abs(j.determinant()));
+    return Status::ok;
+  };
+  QrSpectrum s = qr_spectrum(Frame(Frame::Identity(d, k)), step, {opt.transient, opt.iterations, opt.blocks, 1.0, true});
+  if (s.singular) {
+    r.status = Status::non_finite;
+    r.message = "tangent map is singular on the orbit at iteration " + std::to_string(s.steps) +
+                " (an exponent is -inf, e.g. a superstable orbit)";
   }
-  const double n_avg = static_cast<double>(opt.iterations);
-  r.exponents = sum / n_avg;
-  r.mean_log_det = log_det_sum / n_avg;
-  r.standard_errors = Eigen::VectorXd::Zero(k);
-  const double b = static_cast<double>(block_means.size());
-  for (const auto& m : block_means) {
-    Eigen::VectorXd dev = m - sum / n_avg;
-    r.standard_errors += dev.cwiseProduct(dev);
-  }
-  r.standard_errors = (r.standard_errors / (b * (b - 1.0))).cwiseSqrt();
+  if (s.status != Status::ok) return r;
+  r.exponents = std::move(s.exponents);
+  r.mean_log_det = log_det_sum / static_cast<double>(opt.iterations);
+  r.standard_errors = std::move(s.standard_errors);
+  r.block_means = std::move(s.block_means);
   r.status = Status::ok;
   return r;
 }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "tapdyn/analysis/qr_spectrum.hpp"
 #include "tapdyn/core/status.hpp"
 #include "tapdyn/flows/integrate.hpp"
 
@@ -49,7 +50,8 @@ struct FlowLyapunovResult {
 
 /// Lyapunov spectrum of the flow f from x0: the state and a d×d tangent frame Φ obey
 /// ẋ = f(x, t), Φ̇ = J(x, t)Φ (J analytic if F has `jacobian`, else central differences),
-/// integrated together; every `interval` Φ = QR (Householder) and λ_i = ⟨ln|R_ii|⟩/interval.
+/// integrated together over one `interval` as the tangent step of analysis::qr_spectrum
+/// (Φ = QR, Householder) and λ_i = ⟨ln|R_ii|⟩/interval.
 /// All d vectors are carried (so Σλ_i = ⟨div f⟩ holds when k = d) and the k largest are
 /// reported. G. Benettin, L. Galgani, A. Giorgilli, J.-M. Strelcyn, Meccanica 15, 9 (1980);
 /// A. Wolf, J. B. Swift, H. L. Swinney, J. A. Vastano, Physica D 16, 285 (1985).
@@ -77,15 +79,11 @@ FlowLyapunovResult flow_lyapunov_spectrum(const F& f, const state_t<F>& x0, cons
   };
   Augmented y(d * (d + 1));
   y.head(d) = x0;
-  Eigen::Map<Frame>(y.data() + d).setIdentity();
-  const long long n_transient = static_cast<long long>(std::llround(o.transient / o.interval));
-  const long long n_avg = std::max<long long>(o.blocks, std::llround(o.time / o.interval));
-  const long long block_len = n_avg / o.blocks;
-  Eigen::VectorXd sum = Eigen::VectorXd::Zero(d), block_sum = Eigen::VectorXd::Zero(d);
-  long long in_block = 0;
-  Eigen::HouseholderQR<Frame> qr;
   double t = 0.0;
-  for (long long n = 0; n < n_transient + n_avg; ++n) {
+  // The tangent step of a flow: one interval of the flow and its variational equations,
+  // the frame carried in y after the state.
+  const auto step = [&](long long /*n*/, Frame& frame) {
+    Eigen::Map<Frame>(y.data() + d) = frame;
     // The guard stops inside the interval when the orbit escapes (a solution blowing up in
     // finite time never reaches the interval's end).
     const auto stop = detail::integrate_dynamic(variational, y, t, t + o.interval, o.integrator, [&](const Augmented& v) {
@@ -101,32 +99,21 @@ FlowLyapunovResult flow_lyapunov_spectrum(const F& f, const state_t<F>& x0, cons
                               : r.status == Status::not_converged ? "the integrator step underflowed (no progress in time)"
                                                                   : "state became non-finite") +
                   " in the interval ending at t = " + std::to_string(t);
-      return r;
+      return r.status;
     }
-    Eigen::Map<Frame> phi(y.data() + d);
-    qr.compute(phi);
-    const Frame q = qr.householderQ();
-    // Only |R_ii| enters the exponents, so Q may carry either sign convention.
-    Eigen::Matrix<double, d, 1> diag = qr.matrixQR().diagonal();
-    phi = q;
-    if (n < n_transient) continue;
-    for (int i = 0; i < d; ++i) {
-      const double l = std::log(std::abs(diag(i))) / o.interval;
-      sum(i) += l;
-      block_sum(i) += l;
-    }
-    if (++in_block == block_len && static_cast<int>(r.block_means.size()) < o.blocks) {
-      r.block_means.push_back(block_sum / static_cast<double>(block_len));
-      block_sum.setZero();
-      in_block = 0;
-    }
-  }
-  const Eigen::VectorXd mean = sum / static_cast<double>(n_avg);
-  r.exponents = mean.head(k);
-  Eigen::VectorXd var = Eigen::VectorXd::Zero(d);
-  const double b = static_cast<double>(r.block_means.size());
-  for (const auto& m : r.block_means) var += (m - mean).cwiseAbs2();
-  r.standard_errors = (var / (b * (b - 1.0))).cwiseSqrt().head(k);
+    frame = Eigen::Map<const Frame>(y.data() + d);
+    return Status::ok;
+  };
+  const long long n_transient = static_cast<long long>(std::llround(o.transient / o.interval));
+  const long long n_avg = std::max<long long>(o.blocks, std::llround(o.time / o.interval));
+  // Only |R_ii| enters the exponents, so Q may carry either sign convention. All d vectors are
+  // carried; a vanishing R_ii shows as a non-finite exponent at the end.
+  analysis::QrSpectrum s =
+      analysis::qr_spectrum(Frame(Frame::Identity()), step, {n_transient, n_avg, o.blocks, o.interval, false});
+  if (s.status != Status::ok) return r;
+  r.exponents = s.exponents.head(k);
+  r.standard_errors = s.standard_errors.head(k);
+  r.block_means = std::move(s.block_means);
   if (!r.exponents.allFinite()) {
     r.status = Status::non_finite;
     r.message = "tangent frame degenerated (an exponent is not finite)";

@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "tapdyn/core/error.hpp"
+#include "tapdyn/core/root.hpp"
 #include "tapdyn/core/status.hpp"
 #include "tapdyn/flows/integrate.hpp"
 
@@ -50,19 +51,13 @@ struct Crossing {
                                     ///< (false: the integrator failed or the state is non-finite)
 };
 
-namespace detail {
-/// Brent's method (R. P. Brent, Algorithms for Minimization without Derivatives, 1973, ch. 4)
-/// on [a, b] with g(a)·g(b) <= 0; stops when the bracket is below `tol`.
-double brent_root(const std::function<double(double)>& g, double a, double b, double ga, double gb, double tol);
-}  // namespace detail
-
 /// Poincaré map of an autonomous flow on the hyperplane n·x = c: the image of x is the
 /// state at the next crossing in the chosen direction, integrating from t = 0 (`next`
 /// gives absolute times for flows started elsewhere). Crossings are bracketed on each
 /// accepted step, checking the sign of g = n·x − c at the step's ends and at
 /// `interior_samples` interior points of the continuous extension, then located by
-/// Brent's method on that extension to `time_tolerance`, so g = 0 holds at the image to
-/// round-off (≈ 1e-15·|x|). Starting on the section does not count as a crossing.
+/// Brent's method (tapdyn::brent_root, GSL's) on that extension to `time_tolerance`, so
+/// g = 0 holds at the image to round-off (≈ 1e-15·|x|). Starting on the section does not count as a crossing.
 /// No crossing within `max_time`: the image is NaN (Status::non_finite).
 /// With `SectionOptions::henon`, M. Hénon's trick (Physica D 5, 412, 1982) locates the crossing
 /// instead, falling back to Brent where it does not apply (see henon_step). See also: StroboscopicMap.
@@ -115,11 +110,12 @@ class PoincareMap {
           std::optional<std::pair<double, State>> hit;
           if (options_.henon) hit = henon_step(s.state_at(t_prev), t_prev, g_prev, t0, dir);
           if (!hit) {
-            const auto gt = [&](double t) { return g(s.state_at(t)); };
+            // The bracket's ends keep the signs already found there (no re-evaluation).
+            const auto gt = [&](double t) { return t == t_prev ? g_prev : t == ti ? gi : g(s.state_at(t)); };
             // Relative to the bracket (a fraction of one step), so the residual |g| at the
             // image is ≈ |dg/dt|·time_tolerance·step, far below the integrator's own error.
             const double tol = options_.time_tolerance * (ti - t_prev);
-            const double tr = detail::brent_root(gt, t_prev, ti, g_prev, gi, tol);
+            const double tr = tapdyn::brent_root(gt, t_prev, ti, tol, 0.0);
             hit.emplace(tr, s.state_at(tr));
           }
           if (hit->first > options_.max_time) {
