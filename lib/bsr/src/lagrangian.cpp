@@ -6,16 +6,14 @@
 #include <cmath>
 #include <numbers>
 
+#include "checks.hpp"
 #include "lagrangian_closures.hpp"
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/number.hpp"
 
 namespace tapdyn::bsr::lagrangian {
+using tapdyn::bsr::detail::bad;
 namespace {
-
-[[noreturn]] void bad(const std::string& field, double value, const std::string& rule) {
-  throw InvalidArgument(field + " = " + format_double(value) + "; " + rule);
-}
 
 double floor_y(const Params& p, double t) { return p.floor ? floor_position(p.floor_motion, t) : 0.0; }
 double floor_v(const Params& p, double t) { return p.floor ? floor_velocity(p.floor_motion, t) : 0.0; }
