@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "tapdyn/core/error.hpp"
+#include "tapdyn/core/spec.hpp"
 #include "tapdyn/maps/catalogue.hpp"
 #include "tapdyn/app/continuation.hpp"
 
@@ -44,14 +45,10 @@ cli::Subcommand add_continue(CLI::App& app) {
             const auto ics = f->sys.initial_conditions();
             if (ics.size() > 1) throw InvalidArgument("continue takes one --ic; got " + std::to_string(ics.size()));
             if (!ics.empty()) c.ic = ics.front();
-            const auto eq = f->param.find('=');
-            const auto colon = f->param.find(':', eq == std::string::npos ? 0 : eq);
-            if (eq == std::string::npos || colon == std::string::npos || f->param.find(':', colon + 1) != std::string::npos) {
-              throw InvalidArgument("--param '" + f->param + "': expected NAME=FROM:TO");
-            }
-            c.param = f->param.substr(0, eq);
-            c.from = parse_double(f->param.substr(eq + 1, colon - eq - 1), "--param FROM");
-            c.to = parse_double(f->param.substr(colon + 1), "--param TO");
+            const ParamInterval range = parse_param_interval(f->param, "--param");
+            c.param = range.name;
+            c.from = range.from;
+            c.to = range.to;
             if (f->direction == "up" || f->direction == "both") c.options.direction = 1;
             else if (f->direction == "down") c.options.direction = -1;
             else throw InvalidArgument("--direction '" + f->direction + "'; allowed: up, down, both");

@@ -17,8 +17,8 @@ namespace tapdyn::tools {
 namespace {
 struct PoincareFlags {
   cli::SystemFlags sys;
-  IntegratorFlags integ;
-  SectionFlags section;
+  app::IntegratorSpec integ;
+  app::SectionSpec section;
   std::string axes;
 };
 
@@ -62,19 +62,17 @@ cli::Subcommand add_poincare(CLI::App& app) {
       "Exit 1 (file still written, status in its header) if an orbit stops reaching the section within --time\n"
       "or the integration fails; exit 2 for bad input.");
   cli::add_system_flags(*sub, f->sys);
-  f->section.add(*sub, 1000);
-  f->section.add_transient(*sub);
-  f->integ.add(*sub);
+  add_section_flags(*sub, f->section, 1000);
+  add_section_transient(*sub, f->section);
+  add_integrator_flags(*sub, f->integ);
   sub->add_option("--axes", f->axes, "the two variables drawn by --plot (default: two in-plane ones)")->type_name("X,Y");
   cli::add_output_flags(*sub, f->sys, "section file");
-  return {sub, [f]() {
+  return {sub, [f, sub]() {
             const auto sets = f->sys.assignments();
             const auto flow = flows::make_flow(f->sys.system, sets);
             const auto& e = flows::info(flow);
-            const auto req = f->section.request(flow, f->integ.get());
-            std::vector<std::vector<double>> ics = f->sys.initial_conditions();
-            if (ics.empty()) ics.push_back(e.default_ic);
-            for (const auto& ic : ics) e.check_ic(ic, "--ic");
+            const auto req = f->section.request(flow, f->integ.get(), given_flags(*sub));
+            const auto ics = app::checked_ics(e, f->sys.initial_conditions());
             const auto [ax, ay] = plot_axes(f->axes, e, req);
             cli::check_outputs(f->sys);
             AtomicFile out(f->sys.output);

@@ -43,6 +43,17 @@ struct Family {
   }
 };
 
+/// The system line and the parameters (all but `skip`) of map `system` with `sets`; its entry.
+const SystemInfo& describe_map(const std::string& system, const std::vector<Assignment>& sets, Provenance& p,
+                               const std::string& skip = "") {
+  const AnyMap any = maps::make_map(system, sets);
+  const auto& entry = maps::info(any);
+  add_system_line(entry, p);
+  for (const auto& a : maps::parameters(any))
+    if (a.name != skip) p.add("parameter " + a.name, a.value);
+  return entry;
+}
+
 }  // namespace
 
 void validate(const PeriodicConfig& c) {
@@ -84,10 +95,7 @@ PeriodicRun find_orbits(const PeriodicConfig& c) {
 }
 
 void write_orbits(const PeriodicConfig& c, const PeriodicRun& r, Provenance p, AtomicFile& out) {
-  const AnyMap any = maps::make_map(c.system, c.sets);
-  const auto& entry = maps::info(any);
-  add_system_line(entry, p);
-  for (const auto& a : maps::parameters(any)) p.add("parameter " + a.name, a.value);
+  const auto& entry = describe_map(c.system, c.sets, p);
   p.add("period", static_cast<long long>(c.options.period));
   p.add("seeds", static_cast<long long>(c.seeds));
   p.add("seed", static_cast<long long>(c.seed));
@@ -192,11 +200,7 @@ ContinueRun run_continuation(const ContinueConfig& c) {
 }
 
 void write_branches(const ContinueConfig& c, const ContinueRun& r, Provenance p, AtomicFile& out) {
-  const AnyMap base = maps::make_map(c.system, c.sets);
-  const auto& entry = maps::info(base);
-  add_system_line(entry, p);
-  for (const auto& a : maps::parameters(base))
-    if (a.name != c.param) p.add("parameter " + a.name, a.value);
+  const auto& entry = describe_map(c.system, c.sets, p, c.param);
   p.add("param " + c.param, format_double(c.from) + ":" + format_double(c.to));
   p.add("start", c.start);
   std::string ic;

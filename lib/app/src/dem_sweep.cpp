@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <utility>
 #include <cmath>
 #include <type_traits>
 
@@ -125,6 +126,10 @@ std::vector<std::string> dem_sweep_columns(const DemSweepConfig& c) {
 
 DemSweepSummary run_dem_sweep(const DemSweepConfig& c, Provenance base, AtomicFile& out) {
   validate(c);
+  return run_validated_dem_sweep(c, std::move(base), out);
+}
+
+DemSweepSummary run_validated_dem_sweep(const DemSweepConfig& c, Provenance base, AtomicFile& out) {
   dem::DemCase shown = prepared(c.base, c.taps);
   visit_fields(shown, [&](std::string_view name, auto& ref, const char*) {
     using T = std::remove_reference_t<decltype(ref)>;

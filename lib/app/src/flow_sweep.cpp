@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "tapdyn/app/flow_sweep.hpp"
 
+#include <utility>
+
 #include "ordered_parallel.hpp"
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/number.hpp"
@@ -48,6 +50,10 @@ std::vector<std::string> flow_sweep_columns(const FlowSweepConfig& c) {
 
 FlowSweepSummary run_flow_sweep(const FlowSweepConfig& c, Provenance p, AtomicFile& out) {
   validate(c);
+  return run_validated_flow_sweep(c, std::move(p), out);
+}
+
+FlowSweepSummary run_validated_flow_sweep(const FlowSweepConfig& c, Provenance p, AtomicFile& out) {
   const auto& e = flows::find_flow(c.system);
   const auto ics = effective(c);
   const long long begin = c.shard.begin(c.param.count), end = c.shard.end(c.param.count);

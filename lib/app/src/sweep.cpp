@@ -2,6 +2,7 @@
 #include "tapdyn/app/sweep.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "map_runs.hpp"
 
@@ -202,6 +203,11 @@ std::vector<std::string> sweep_columns(const SweepConfig& c) {
 SweepSummary run_sweep(const SweepConfig& c, Provenance base, AtomicFile& points, AtomicFile* orbits,
                        bool show_progress) {
   validate(c);
+  return run_validated_sweep(c, std::move(base), points, orbits, show_progress);
+}
+
+SweepSummary run_validated_sweep(const SweepConfig& c, Provenance base, AtomicFile& points, AtomicFile* orbits,
+                                 bool show_progress) {
   const SystemInfo& entry = maps::find_map(c.system);
   describe_system(c.system, c.sets, {&c.param}, base);
   base.add("param " + c.param.name, c.param.to_string() + " (" + std::string(to_string(c.param.scale)) +

@@ -27,17 +27,32 @@ std::vector<std::string_view> split(std::string_view s, char sep) {
 std::string flag(std::string_view what, std::string_view text) {
   return std::string(what) + " '" + std::string(text) + "'";
 }
+
+/// Position of the '=' after a non-empty NAME; throws "FLAG 'TEXT': expected FORM" otherwise.
+std::size_t name_end(std::string_view text, std::string_view what, std::string_view form) {
+  const std::size_t eq = text.find('=');
+  if (eq == std::string_view::npos || eq == 0) throw InvalidArgument(flag(what, text) + ": expected " + std::string(form));
+  return eq;
+}
 }  // namespace
 
 Assignment parse_assignment(std::string_view text, std::string_view what) {
-  const std::size_t eq = text.find('=');
-  if (eq == std::string_view::npos || eq == 0) {
-    throw InvalidArgument(flag(what, text) + ": expected NAME=VALUE");
-  }
+  const std::size_t eq = name_end(text, what, "NAME=VALUE");
   Assignment a;
   a.name = std::string(text.substr(0, eq));
   a.value = parse_double(text.substr(eq + 1), std::string(what) + " " + a.name);
   return a;
+}
+
+ParamInterval parse_param_interval(std::string_view text, std::string_view what) {
+  const std::size_t eq = name_end(text, what, "NAME=FROM:TO");
+  const auto parts = split(text.substr(eq + 1), ':');
+  if (parts.size() != 2) throw InvalidArgument(flag(what, text) + ": expected NAME=FROM:TO");
+  ParamInterval r;
+  r.name = std::string(text.substr(0, eq));
+  r.from = parse_double(parts[0], std::string(what) + " FROM");
+  r.to = parse_double(parts[1], std::string(what) + " TO");
+  return r;
 }
 
 std::string_view to_string(GridScale s) { return s == GridScale::log ? "log" : "linear"; }
@@ -72,10 +87,7 @@ std::string ParamRange::to_string() const {
 }
 
 ParamRange parse_param_range(std::string_view text, std::string_view what) {
-  const std::size_t eq = text.find('=');
-  if (eq == std::string_view::npos || eq == 0) {
-    throw InvalidArgument(flag(what, text) + ": expected NAME=FROM:TO:COUNT[:log]");
-  }
+  const std::size_t eq = name_end(text, what, "NAME=FROM:TO:COUNT[:log]");
   ParamRange r;
   r.name = std::string(text.substr(0, eq));
   const auto parts = split(text.substr(eq + 1), ':');

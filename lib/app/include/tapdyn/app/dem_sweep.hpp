@@ -60,6 +60,8 @@ struct DemSweepSummary {
 /// Runs the sweep and writes the file: one row per tap of every value (status 0), or one row of
 /// zeros with the status code for a value whose run failed (overlap limit exceeded).
 DemSweepSummary run_dem_sweep(const DemSweepConfig& c, Provenance base, AtomicFile& out);
+/// run_dem_sweep for a `c` that has passed validate(c) (the sweep backend validates once).
+DemSweepSummary run_validated_dem_sweep(const DemSweepConfig& c, Provenance base, AtomicFile& out);
 
 /// Orbit diagram of a DEM sweep file: the rise of each tap after the transient against PARAM.
 void plot_dem_sweep(const std::string& data, const std::string& png, const std::string& title,

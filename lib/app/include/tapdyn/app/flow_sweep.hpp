@@ -41,5 +41,7 @@ struct FlowSweepSummary {
 /// value is computed independently and the rows are written in grid order, so the file does
 /// not depend on the number of threads.
 FlowSweepSummary run_flow_sweep(const FlowSweepConfig& c, Provenance base, AtomicFile& out);
+/// run_flow_sweep for a `c` that has passed validate(c) (the sweep backend validates once).
+FlowSweepSummary run_validated_flow_sweep(const FlowSweepConfig& c, Provenance base, AtomicFile& out);
 
 }  // namespace tapdyn::app

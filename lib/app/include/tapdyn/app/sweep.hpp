@@ -52,6 +52,10 @@ struct SweepSummary {
 /// its status code). `base` carries tool and command line; the sweep adds its settings.
 SweepSummary run_sweep(const SweepConfig& c, Provenance base, AtomicFile& points,
                        AtomicFile* orbits, bool show_progress);
+/// run_sweep for a `c` that has passed validate(c): the sweep backend validates once, before
+/// it opens its files.
+SweepSummary run_validated_sweep(const SweepConfig& c, Provenance base, AtomicFile& points,
+                                 AtomicFile* orbits, bool show_progress);
 
 /// A two-parameter scan: period and leading exponent on the grid param × param2.
 struct ScanConfig {

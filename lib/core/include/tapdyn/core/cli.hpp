@@ -12,6 +12,7 @@
 
 #include "tapdyn/core/number.hpp"
 #include "tapdyn/core/spec.hpp"
+#include "tapdyn/core/status.hpp"
 #include "tapdyn/core/table.hpp"
 
 namespace tapdyn::cli {
@@ -19,6 +20,8 @@ namespace tapdyn::cli {
 inline constexpr int exit_ok = 0;
 inline constexpr int exit_failure = 1;
 inline constexpr int exit_usage = 2;
+/// The exit code of a backend's status: 0 for ok, 1 (numerical failure) otherwise.
+inline int exit_code(Status s) { return s == Status::ok ? exit_ok : exit_failure; }
 
 /// snake_case field name → "--kebab-case" flag.
 std::string flag_name(std::string_view field);

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 /// Parsing of the command line's small specification languages:
-/// `NAME=VALUE`, `NAME=FROM:TO:COUNT[:log]`, `X,Y,...` and `K/N`.
+/// `NAME=VALUE`, `NAME=FROM:TO:COUNT[:log]`, `NAME=FROM:TO`, `X,Y,...` and `K/N`.
 #include <string>
 #include <string_view>
 #include <vector>
@@ -41,6 +41,16 @@ struct ParamRange {
 /// Parses and validates "NAME=FROM:TO:COUNT[:log|:lin]" (or "NAME=VALUE" for one value):
 /// COUNT >= 1; FROM <= TO when COUNT > 1; FROM, TO > 0 for log grids.
 ParamRange parse_param_range(std::string_view text, std::string_view what);
+
+/// A parameter interval `NAME=FROM:TO` (continuation: no grid, FROM and TO in either order).
+struct ParamInterval {
+  std::string name;
+  double from = 0.0;
+  double to = 0.0;
+};
+
+/// Parses "NAME=FROM:TO" (FROM, TO finite numbers). `what` names the flag in messages.
+ParamInterval parse_param_interval(std::string_view text, std::string_view what);
 
 /// Parses "X,Y,..." into finite numbers.
 std::vector<double> parse_list(std::string_view text, std::string_view what);
