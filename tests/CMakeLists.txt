@@ -42,7 +42,7 @@ tapdyn_add_tests(maps
   LIBS tapdyn::maps GSL::gsl)
 tapdyn_add_tests(analysis
   SOURCES analysis/lyapunov_test.cpp analysis/orbit_test.cpp analysis/continuation_test.cpp
-          analysis/periodic_test.cpp analysis/sequence_period_test.cpp
+          analysis/periodic_test.cpp analysis/sequence_period_test.cpp analysis/correlation_dimension_test.cpp
   LIBS tapdyn::analysis tapdyn::maps GSL::gsl)
 # Peer comparisons run external codes; a missing peer makes the test print "SKIPPED:".
 add_executable(tapdyn_peer_tests analysis/auto_peer_test.cpp)
@@ -61,20 +61,16 @@ tapdyn_add_tests(app
   LIBS tapdyn::app)
 tapdyn_add_tests(tools
   SOURCES tools/cli_test.cpp tools/golden_test.cpp tools/hamiltonian_cli_test.cpp tools/bsr_cli_test.cpp
-          tools/flows_cli_test.cpp tools/usersys_cli_test.cpp
+          tools/flows_cli_test.cpp tools/usersys_cli_test.cpp tools/dem_cli_test.cpp
   LIBS tapdyn::core)
 target_compile_definitions(tapdyn_tools_tests PRIVATE
   TAPDYN_EXE="$<TARGET_FILE:tapdyn>"
   TAPDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(tapdyn_tools_tests tapdyn)
 tapdyn_add_tests(dem
-  SOURCES dem/contact_test.cpp dem/column_test.cpp dem/case_test.cpp dem/cli_test.cpp
-          dem/sections_test.cpp
+  SOURCES dem/contact_test.cpp dem/column_test.cpp dem/case_test.cpp dem/sections_test.cpp
   LIBS tapdyn::dem tapdyn::core)
-target_compile_definitions(tapdyn_dem_tests PRIVATE
-  TAPDYN_EXE="$<TARGET_FILE:tapdyn>"
-  TAPDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(tapdyn_dem_tests tapdyn)
+target_compile_definitions(tapdyn_dem_tests PRIVATE TAPDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 tapdyn_add_tests(hamiltonian
   SOURCES hamiltonian/systems_test.cpp hamiltonian/schemes_test.cpp hamiltonian/structure_test.cpp
           hamiltonian/physics_test.cpp hamiltonian/case_test.cpp
@@ -84,7 +80,7 @@ tapdyn_add_tests(bsr
   LIBS tapdyn::bsr tapdyn::dem tapdyn::core)
 tapdyn_add_tests(flows
   SOURCES flows/systems_test.cpp flows/poincare_test.cpp flows/lyapunov_test.cpp
-          flows/dimension_test.cpp flows/catalogue_test.cpp
+          flows/catalogue_test.cpp
   LIBS tapdyn::flows tapdyn::analysis tapdyn::maps)
 tapdyn_add_tests(bihamiltonian
   SOURCES bihamiltonian/poisson_test.cpp bihamiltonian/toda_test.cpp bihamiltonian/calogero_moser_test.cpp

@@ -29,18 +29,18 @@ TEST_CASE("logistic cascade: flips r1..r4 and the Feigenbaum ratio", "[physics]"
   REQUIRE(res.status == Status::ok);
   // Exact r1 = 3, r2 = 1 + √6; r3, r4 to their 10 published digits (reference-values.md).
   // 1e-7 is the tolerance; the location itself is good to ~1e-11 (locate_tolerance).
-  const std::vector<double> want{3.0, reference::logistic_r2, reference::logistic_r3, 3.5644072661};
+  const std::vector<double> want{3.0, reference::logistic_r2, reference::logistic_r3, reference::logistic_r4};
   REQUIRE(res.cascade.size() >= 7);  // periods 1, 2, …, 64
   for (std::size_t k = 0; k < want.size(); ++k) {
     CAPTURE(k);
     CHECK_THAT(res.cascade[k], WithinAbs(want[k], 1e-7));
   }
-  CHECK_THAT(res.cascade[4], WithinAbs(3.5687594195, 1e-9));  // r5 (reference-values.md, 10 digits)
-  CHECK_THAT(res.cascade[5], WithinAbs(3.5696916098, 1e-9));  // r6
+  CHECK_THAT(res.cascade[4], WithinAbs(reference::logistic_r5, 1e-9));  // r5 (reference-values.md, 10 digits)
+  CHECK_THAT(res.cascade[5], WithinAbs(reference::logistic_r6, 1e-9));  // r6
   // Successive ratios approach δ = 4.6692016 (Feigenbaum 1978); the ratio from flips 5–7
   // differs from δ by O(δ^-2) ≈ 5e-4 in theory, within the 2e-3.
   REQUIRE(!res.feigenbaum.empty());
-  CHECK_THAT(res.feigenbaum.back(), WithinAbs(4.6692016091, 2e-3));
+  CHECK_THAT(res.feigenbaum.back(), WithinAbs(reference::feigenbaum_delta, 2e-3));
 }
 
 TEST_CASE("Henon fixed point: fold at -(1-b)^2/4 and flip at 3(1-b)^2/4", "[physics]") {

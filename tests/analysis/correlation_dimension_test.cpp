@@ -2,6 +2,7 @@
 #include <vector>
 
 #include "support/catch.hpp"
+#include "support/reference_values.hpp"
 #include "tapdyn/analysis/correlation_dimension.hpp"
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/maps/henon.hpp"
@@ -44,7 +45,7 @@ TEST_CASE("Henon attractor: correlation dimension 1.21", "[physics]") {
   // allows for the finite sample (2·10⁴ points) and the automatic choice of fit window: the
   // local slope of the Hénon attractor oscillates by about ±0.04 inside the window (lacunarity),
   // much more than the fit's own standard error (docs/poincare.md: measured 1.198 ± 0.003).
-  CHECK_THAT(r.dimension, WithinAbs(1.21, 0.05));
+  CHECK_THAT(r.dimension, WithinAbs(reference::henon_correlation_dimension, 0.05));
   // The window obeys the selection rules: enough pairs, below fit_max_fraction of the diagonal.
   const CorrelationDimensionOptions o{};
   CHECK(r.pairs[static_cast<std::size_t>(r.fit_begin)] >= o.min_pairs);

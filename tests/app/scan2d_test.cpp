@@ -17,22 +17,25 @@ using testing::TempDir;
 
 namespace {
 void scan_to(const ScanConfig& c, const std::string& path, const std::string& status = "") {
-  AtomicFile out(path);
-  std::unique_ptr<AtomicFile> st;
-  if (!status.empty()) st = std::make_unique<AtomicFile>(status);
-  run_scan2d(c, Provenance{"scan2d", "tapdyn scan2d (test)", {}, {}}, out, st.get());
-  out.commit();
-  if (st) st->commit();
+  testing::run_to_files(path, status, [&](AtomicFile& out, AtomicFile* st) {
+    run_scan2d(c, Provenance{"scan2d", "tapdyn scan2d (test)", {}, {}}, out, st);
+  });
+}
+
+/// A scan of the Hénon map over a × b, with `iterations` for the exponent.
+ScanConfig henon_scan(const char* a, const char* b, long long iterations) {
+  ScanConfig c;
+  c.system = "henon";
+  c.param = parse_param_range(a, "--param");
+  c.param2 = parse_param_range(b, "--param2");
+  c.lyap.iterations = iterations;
+  return c;
 }
 }  // namespace
 
 TEST_CASE("scan2d of Henon: Sprott's exponent at (1.4, 0.3) and a fixed point at small a", "[physics]") {
   TempDir dir("scan");
-  ScanConfig c;
-  c.system = "henon";
-  c.param = parse_param_range("a=0.2:1.4:4", "--param");
-  c.param2 = parse_param_range("b=0.1:0.3:3", "--param2");
-  c.lyap.iterations = 200000;
+  const ScanConfig c = henon_scan("a=0.2:1.4:4", "b=0.1:0.3:3", 200000);
   scan_to(c, dir.file("s.dat"), dir.file("st.dat"));
   bool found = false;
   for (const auto& row : read_table_rows(dir.file("s.dat"))) {
@@ -53,11 +56,7 @@ TEST_CASE("scan2d of Henon: Sprott's exponent at (1.4, 0.3) and a fixed point at
 
 TEST_CASE("scan2d shards merge into the unsharded file, blank lines included", "[physics]") {
   TempDir dir("scan_shards");
-  ScanConfig c;
-  c.system = "henon";
-  c.param = parse_param_range("a=0.5:1.6:7", "--param");
-  c.param2 = parse_param_range("b=-0.3:0.3:5", "--param2");
-  c.lyap.iterations = 500;
+  ScanConfig c = henon_scan("a=0.5:1.6:7", "b=-0.3:0.3:5", 500);
   scan_to(c, dir.file("whole.dat"));
   std::vector<std::string> parts;
   for (int k = 1; k <= 4; ++k) {

@@ -14,13 +14,9 @@ using testing::TempDir;
 
 namespace {
 SweepSummary sweep_to(const SweepConfig& c, const std::string& path, const std::string& orbits = "") {
-  AtomicFile out(path);
-  std::unique_ptr<AtomicFile> orb;
-  if (!orbits.empty()) orb = std::make_unique<AtomicFile>(orbits);
-  const auto s = run_sweep(c, Provenance{"sweep", "tapdyn sweep (test)", {}, {}}, out, orb.get(), false);
-  out.commit();
-  if (orb) orb->commit();
-  return s;
+  return testing::run_to_files(path, orbits, [&](AtomicFile& out, AtomicFile* orb) {
+    return run_sweep(c, Provenance{"sweep", "tapdyn sweep (test)", {}, {}}, out, orb, false);
+  });
 }
 
 /// period column of each grid value (first IC), from the orbit table.

@@ -6,10 +6,9 @@
 #include "support/files.hpp"
 #include "support/catch.hpp"
 #include "tapdyn/core/table.hpp"
-#include "tools/run.hpp"
+#include "support/run.hpp"
 
-using tapdyn::testing::run_tapdyn;
-using tapdyn::testing::TempDir;
+using namespace tapdyn::testing;
 namespace fs = std::filesystem;
 
 TEST_CASE("bihamiltonian --help lists the systems and exits 0", "[unit]") {
@@ -59,10 +58,7 @@ TEST_CASE("bihamiltonian exits 1 when a check fails (the broken Toda bracket)", 
 TEST_CASE("bihamiltonian: bad input is one line, exit 2, no file", "[unit]") {
   TempDir d("bih_bad");
   const std::string out = d.file("out.tsv");
-  struct Case {
-    std::string args, says;
-  };
-  const Case cases[] = {
+  check_refused({
       {"--system fluid", "unknown system 'fluid'"},
       {"--system toda --n 1", "n = 1"},
       {"--samples 0", "samples = 0"},
@@ -71,14 +67,5 @@ TEST_CASE("bihamiltonian: bad input is one line, exit 2, no file", "[unit]") {
       {"--system calogero-moser --coupling 0", "coupling = 0"},
       {"--system kdv --quadratic-half 0.6", "--quadratic-half applies to --system toda only"},
       {"--bogus", "bogus"},
-  };
-  for (const auto& c : cases) {
-    CAPTURE(c.args);
-    const auto r = run_tapdyn("bihamiltonian " + c.args + " -o '" + out + "'");
-    CAPTURE(r.err);
-    CHECK(r.status == 2);
-    CHECK(r.err_lines() == 1);
-    CHECK(r.err.find(c.says) != std::string::npos);
-    CHECK_FALSE(fs::exists(out));
-  }
+  }, out, "bihamiltonian ");
 }

@@ -91,6 +91,15 @@ BsrState run_fixed(const BsrParams& p, BsrState s, double t_end, long long steps
   for (long long n = 0; n < steps; ++n) advance(s, p, dt);
   return s;
 }
+
+/// A run of `duration` (s) recording every `interval` (s), without the fields.
+RunResult run_without_fields(const BsrParams& p, const BsrState& s, double duration, double interval) {
+  RunOptions o;
+  o.duration = duration;
+  o.output_interval = interval;
+  o.record_fields = false;
+  return run(p, s, o);
+}
 }  // namespace
 
 TEST_CASE("BSR parameters and options are validated, naming the field", "[unit]") {
@@ -159,11 +168,7 @@ TEST_CASE("Free fall with the interaction off: u = -g t, markers at -g t^2/2, ma
 TEST_CASE("Mass is conserved to round-off through a tap (Fig. 4 column)", "[physics]") {
   const BsrParams p = fig4_params(3);
   const BsrState s = initial_state(p, 10);
-  RunOptions o;
-  o.duration = 0.06;
-  o.output_interval = 0.01;
-  o.record_fields = false;
-  const RunResult r = run(p, s, o);
+  const RunResult r = run_without_fields(p, s, 0.06, 0.01);
   INFO(r.message);
   REQUIRE(r.status == tapdyn::Status::ok);
   double worst = 0.0;
@@ -221,11 +226,7 @@ TEST_CASE("Markers follow the mass coordinate to truncation error", "[physics]")
   for (long long cpr : {2, 4, 8}) {
     const BsrParams p = fig4_params(cpr);
     const BsrState s = initial_state(p, 10);
-    RunOptions o;
-    o.duration = 0.03;
-    o.output_interval = 0.03;
-    o.record_fields = false;
-    const RunResult r = run(p, s, o);
+    const RunResult r = run_without_fields(p, s, 0.03, 0.03);
     REQUIRE(r.status == tapdyn::Status::ok);
     double drift = 0.0, below = 0.0;
     for (std::size_t k = 0; k < s.markers.size(); ++k) {
@@ -258,11 +259,7 @@ TEST_CASE("The hydrostatic profile balances gravity in the column interior to tr
     BsrParams p = fig4_params(cpr);
     p.floor = tapdyn::Floor{};
     const BsrState s = initial_state(p, 10);
-    RunOptions o;
-    o.duration = 0.004;
-    o.output_interval = 0.004;
-    o.record_fields = false;
-    const RunResult r = run(p, s, o);
+    const RunResult r = run_without_fields(p, s, 0.004, 0.004);
     REQUIRE(r.status == tapdyn::Status::ok);
     double umax = 0.0;
     for (long long i = 0; i < p.n_cells(); ++i) {

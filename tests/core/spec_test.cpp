@@ -65,3 +65,15 @@ TEST_CASE("assignments and lists", "[unit]") {
   CHECK(parse_list("1,0.5", "--ic") == std::vector<double>{1.0, 0.5});
   CHECK_THROWS_AS(parse_list("1,,2", "--ic"), InvalidArgument);
 }
+
+TEST_CASE("parameter intervals NAME=FROM:TO", "[unit]") {
+  const ParamInterval r = parse_param_interval("r=2.8:3.56995", "--param");
+  CHECK(r.name == "r");
+  CHECK(r.from == 2.8);
+  CHECK(r.to == 3.56995);
+  CHECK(parse_param_interval("gamma=5:1.3", "--param").from == 5.0);  // either order: the direction is a flag
+  CHECK_THROWS_WITH(parse_param_interval("r=2.8", "--param"), "--param 'r=2.8': expected NAME=FROM:TO");
+  CHECK_THROWS_WITH(parse_param_interval("r=1:2:3", "--param"), "--param 'r=1:2:3': expected NAME=FROM:TO");
+  CHECK_THROWS_WITH(parse_param_interval("2.8:3", "--param"), "--param '2.8:3': expected NAME=FROM:TO");
+  CHECK_THROWS_WITH(parse_param_interval("r=a:3", "--param"), Catch::Contains("--param FROM"));
+}

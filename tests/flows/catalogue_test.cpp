@@ -2,6 +2,7 @@
 // The flow catalogue, the plane parser and the type-erased section runs.
 #include <cmath>
 
+#include "support/catalogue_conformance.hpp"
 #include "support/catch.hpp"
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/flows/catalogue.hpp"
@@ -11,18 +12,7 @@ using namespace tapdyn::flows;
 
 TEST_CASE("flow catalogue: names, defaults, overrides, intervals", "[unit]") {
   REQUIRE(flow_catalogue().size() == builtin_flow_count);  // the run-time alternatives follow the built-ins
-  for (const SystemInfo* ep : flow_catalogue()) {
-    const SystemInfo& e = *ep;
-    CAPTURE(e.name);
-    CHECK(e.kind == SystemKind::flow);
-    CHECK(SystemRegistry::instance().lookup(e.name) == ep);
-    const AnyFlow f = make_flow(e.name);
-    CHECK(info(f).name == e.name);
-    CHECK(static_cast<int>(e.variables.size()) == dimension(f));
-    CHECK(static_cast<int>(e.default_ic.size()) == dimension(f));
-    CHECK(parameters(f).size() == e.parameters.size());
-    for (const auto& p : e.parameters) CHECK(p.allows(p.default_value));
-  }
+  testing::check_catalogue(flow_catalogue(), SystemKind::flow, [](const std::string& name) { return make_flow(name); });
   const Assignment rho{"rho", 20.0};
   const AnyFlow l = make_flow("lorenz", std::span(&rho, 1));
   CHECK(std::get<Lorenz>(l).rho == 20.0);
@@ -83,13 +73,20 @@ TEST_CASE("plane parser: bad input names what is wrong", "[unit]") {
   }
 }
 
-TEST_CASE("section run: Lorenz z = 27 crossings on the plane, in time order, upward", "[unit]") {
-  const AnyFlow f = make_flow("lorenz");
+namespace {
+/// The section z = 27 of the Lorenz flow (defaults), `crossings` wanted.
+SectionRequest lorenz_z27(long long crossings) {
   SectionRequest r;
   r.plane = parse_plane("z=27", find_flow("lorenz").variables);
-  r.crossings = 50;
+  r.crossings = crossings;
+  return r;
+}
+}  // namespace
+
+TEST_CASE("section run: Lorenz z = 27 crossings on the plane, in time order, upward", "[unit]") {
+  SectionRequest r = lorenz_z27(50);
   r.transient = 5;
-  const auto run = run_section(f, Eigen::Vector3d(1, 1, 1), r);
+  const auto run = run_section(make_flow("lorenz"), Eigen::Vector3d(1, 1, 1), r);
   REQUIRE(run.status == Status::ok);
   REQUIRE(run.points.size() == 50);
   CHECK(run.found == 55);
@@ -104,12 +101,9 @@ TEST_CASE("section run: Lorenz z = 27 crossings on the plane, in time order, upw
 }
 
 TEST_CASE("section run: time limit keeps the crossings found and says so", "[unit]") {
-  const AnyFlow f = make_flow("lorenz");
-  SectionRequest r;
-  r.plane = parse_plane("z=27", find_flow("lorenz").variables);
-  r.crossings = 1000;
+  SectionRequest r = lorenz_z27(1000);
   r.time_limit = 20.0;
-  const auto run = run_section(f, Eigen::Vector3d(1, 1, 1), r);
+  const auto run = run_section(make_flow("lorenz"), Eigen::Vector3d(1, 1, 1), r);
   CHECK(run.status == Status::not_converged);
   CHECK(run.points.size() > 5);  // the mean return time on z = 27 is below 1 time unit
   CHECK(run.points.size() < 1000);

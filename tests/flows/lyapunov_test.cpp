@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "support/catch.hpp"
+#include "support/reference_values.hpp"
 #include "tapdyn/analysis/lyapunov.hpp"
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/flows/lyapunov.hpp"
@@ -11,12 +12,6 @@ using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 using namespace tapdyn;
 using namespace tapdyn::flows;
-
-namespace {
-// Sprott, Chaos and Time-Series Analysis (OUP 2003), Appendix A.
-constexpr double lorenz_l1 = 0.9056, lorenz_l3 = -14.5723;
-constexpr double rossler_l1 = 0.0714, rossler_l3 = -5.3943;
-}  // namespace
 
 TEST_CASE("flow Lyapunov options are validated", "[unit]") {
   CHECK_THROWS_WITH(validate(FlowLyapunovOptions{.interval = 0.0}, 3), Catch::Contains("interval"));
@@ -31,13 +26,13 @@ TEST_CASE("Lorenz (10, 28, 8/3): Sprott's spectrum, sum = -(sigma + 1 + beta), K
   REQUIRE(r.status == Status::ok);
   CAPTURE(r.exponents.transpose(), r.standard_errors.transpose());
   // Issue tolerances; the run's own standard errors (captured) are a few 1e-3 at most.
-  CHECK_THAT(r.exponents(0), WithinAbs(lorenz_l1, 5e-3));
+  CHECK_THAT(r.exponents(0), WithinAbs(reference::lorenz_lambda1, 5e-3));
   CHECK_THAT(r.exponents(1), WithinAbs(0.0, 5e-3));
-  CHECK_THAT(r.exponents(2), WithinAbs(lorenz_l3, 2e-2));
+  CHECK_THAT(r.exponents(2), WithinAbs(reference::lorenz_lambda3, 2e-2));
   // Exact: Σλ = ⟨tr J⟩ = −(σ + 1 + β); the error is the integrator's, ~1e-9 per interval.
   CHECK_THAT(r.exponents.sum(), WithinRel(-(f.sigma + 1.0 + f.beta), 1e-6));
-  // Kaplan–Yorke 2 + λ1/|λ3| = 2.062 (Sprott 2003); ±0.005 from λ1's tolerance / |λ3|.
-  CHECK_THAT(analysis::kaplan_yorke_dimension(r.exponents), WithinAbs(2.062, 5e-3));
+  // Kaplan–Yorke 2 + λ1/|λ3| = 2.06215 (Sprott 2003); ±0.005 from λ1's tolerance / |λ3|.
+  CHECK_THAT(analysis::kaplan_yorke_dimension(r.exponents), WithinAbs(reference::lorenz_kaplan_yorke, 5e-3));
 }
 
 TEST_CASE("Lorenz rho = 20: stable spiral, lambda1 = -0.1548", "[physics]") {
@@ -47,7 +42,7 @@ TEST_CASE("Lorenz rho = 20: stable spiral, lambda1 = -0.1548", "[physics]") {
   REQUIRE(r.status == Status::ok);
   CAPTURE(r.exponents.transpose());
   // λ1 = λ2 = Re of the complex pair at C±; issue tolerance 5e-3.
-  CHECK_THAT(r.exponents(0), WithinAbs(-0.1548, 5e-3));
+  CHECK_THAT(r.exponents(0), WithinAbs(reference::lorenz_rho20_lambda1, 5e-3));
 }
 
 TEST_CASE("Rossler (0.2, 0.2, 5.7): Sprott's spectrum, fast version", "[physics]") {
@@ -57,9 +52,9 @@ TEST_CASE("Rossler (0.2, 0.2, 5.7): Sprott's spectrum, fast version", "[physics]
                                          .interval = 1.0});
   REQUIRE(r.status == Status::ok);
   CAPTURE(r.exponents.transpose(), r.standard_errors.transpose());
-  CHECK_THAT(r.exponents(0), WithinAbs(rossler_l1, 3e-3));
+  CHECK_THAT(r.exponents(0), WithinAbs(reference::rossler_lambda1, 3e-3));
   CHECK_THAT(r.exponents(1), WithinAbs(0.0, 3e-3));
-  CHECK_THAT(r.exponents(2), WithinAbs(rossler_l3, 1e-2));
+  CHECK_THAT(r.exponents(2), WithinAbs(reference::rossler_lambda3, 1e-2));
 }
 
 TEST_CASE("finite-difference Jacobian path agrees with the analytic one", "[physics]") {

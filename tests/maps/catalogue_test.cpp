@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+#include "support/catalogue_conformance.hpp"
 #include "support/catch.hpp"
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/maps/catalogue.hpp"
@@ -11,27 +12,12 @@ using namespace tapdyn::maps;
 
 TEST_CASE("every catalogue entry is complete and builds with its defaults", "[unit]") {
   REQUIRE(map_catalogue().size() == builtin_map_count);  // the run-time alternatives follow the built-ins
-  for (const SystemInfo* ep : map_catalogue()) {
-    const SystemInfo& e = *ep;
-    CAPTURE(e.name);
-    CHECK(e.kind == SystemKind::map);
-    CHECK(SystemRegistry::instance().lookup(e.name) == ep);  // the maps are the registry's entries
-    CHECK_FALSE(e.description.empty());
-    CHECK_FALSE(e.source.empty());
-    CHECK(e.default_ic.size() == e.variables.size());
-    CHECK(e.ic_low.size() == e.variables.size());
-    CHECK(e.ic_high.size() == e.variables.size());
-    CHECK(e.plot_variable < static_cast<int>(e.variables.size()));
-    const AnyMap m = make_map(e.name);
-    CHECK(&info(m) == &e);
-    CHECK(dimension(m) == static_cast<int>(e.variables.size()));
-    const auto ps = parameters(m);
-    REQUIRE(ps.size() == e.parameters.size());
-    for (std::size_t i = 0; i < ps.size(); ++i) {
-      CHECK(ps[i].name == e.parameters[i].name);
-      CHECK(ps[i].value == e.parameters[i].default_value);
-      CHECK(e.parameters[i].allows(ps[i].value));
-    }
+  testing::check_catalogue(map_catalogue(), SystemKind::map, [](const std::string& name) { return make_map(name); });
+  for (const SystemInfo* e : map_catalogue()) {  // maps also have a box of random ICs and a usual picture
+    CAPTURE(e->name);
+    CHECK(e->ic_low.size() == e->variables.size());
+    CHECK(e->ic_high.size() == e->variables.size());
+    CHECK(e->plot_variable < static_cast<int>(e->variables.size()));
   }
 }
 

@@ -2,8 +2,10 @@
 #pragma once
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <unistd.h>
 
 #include "tapdyn/core/table.hpp"
@@ -35,6 +37,27 @@ inline std::string data_lines(const std::string& path) {
   while (std::getline(in, line))
     if (line.rfind("#", 0) != 0) out += line + "\n";
   return out;
+}
+
+/// Runs `run(out, second)` with `out` writing `path` and `second` writing `second_path` (null
+/// if that is empty), then commits both; returns what `run` returns.
+template <class Run>
+auto run_to_files(const std::string& path, const std::string& second_path, Run&& run) {
+  AtomicFile out(path);
+  std::unique_ptr<AtomicFile> second;
+  if (!second_path.empty()) second = std::make_unique<AtomicFile>(second_path);
+  const auto commit = [&] {
+    out.commit();
+    if (second) second->commit();
+  };
+  if constexpr (std::is_void_v<decltype(run(out, second.get()))>) {
+    run(out, second.get());
+    commit();
+  } else {
+    auto r = run(out, second.get());
+    commit();
+    return r;
+  }
 }
 
 }  // namespace tapdyn::testing

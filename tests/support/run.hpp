@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// Runs the tapdyn executable and captures exit status, stdout and stderr.
+// Runs the tapdyn executable and captures exit status, stdout and stderr; the CLI tests'
+// shared check of refused input.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -9,6 +10,9 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
+
+#include "support/catch.hpp"
 
 namespace tapdyn::testing {
 
@@ -44,6 +48,26 @@ inline RunResult run_tapdyn(const std::string& args) {
   std::filesystem::remove(out);
   std::filesystem::remove(err);
   return r;
+}
+
+/// A command line that must be refused, and a piece of its one-line message.
+struct BadInput {
+  std::string args, says;
+};
+
+/// Each `prefix + args + " -o 'OUT'"` must exit 2 with one line on stderr that contains `says`
+/// and leave no OUT (bad input is refused before anything is written).
+inline void check_refused(const std::vector<BadInput>& cases, const std::string& out, const std::string& prefix = "") {
+  for (const auto& c : cases) {
+    const std::string args = prefix + c.args + " -o '" + out + "'";
+    CAPTURE(args);
+    const auto r = run_tapdyn(args);
+    CAPTURE(r.err);
+    CHECK(r.status == 2);
+    CHECK(r.err_lines() == 1);
+    CHECK(r.err.find(c.says) != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(out));
+  }
 }
 
 }  // namespace tapdyn::testing

@@ -5,10 +5,9 @@
 
 #include "support/files.hpp"
 #include "support/catch.hpp"
-#include "tools/run.hpp"
+#include "support/run.hpp"
 
-using tapdyn::testing::run_tapdyn;
-using tapdyn::testing::TempDir;
+using namespace tapdyn::testing;
 namespace fs = std::filesystem;
 
 namespace {
@@ -48,11 +47,7 @@ TEST_CASE("tapdyn compare and tapdyn bsr run a tiny case and write their files",
 
 TEST_CASE("tapdyn compare and tapdyn bsr: bad input is one line, exit 2, nothing written", "[unit]") {
   TempDir d("bsr_cli_bad");
-  struct Case {
-    const char* args;
-    const char* says;
-  };
-  const Case cases[] = {
+  const std::vector<BadInput> cases = {
       {" --cells-per-radius 0", "cells_per_radius = 0"},
       {" --cells-per-radius -3", "cells_per_radius = -3"},
       {" --courant 2", "courant = 2"},
@@ -65,19 +60,7 @@ TEST_CASE("tapdyn compare and tapdyn bsr: bad input is one line, exit 2, nothing
       {" --scheme lagrangian --closure soft", "--closure = 'soft'"},
       {" --scheme lagrangian --cells-per-sphere 0", "cells_per_sphere = 0"},
   };
-  for (const char* sub : {"compare", "bsr"}) {
-    for (const auto& c : cases) {
-      const std::string out = d.file(std::string(sub) + "_out");
-      const std::string args = std::string(sub) + small + c.args + " -o '" + out + "'";
-      CAPTURE(args);
-      const auto r = run_tapdyn(args);
-      CAPTURE(r.err);
-      CHECK(r.status == 2);
-      CHECK(r.err_lines() == 1);
-      CHECK(r.err.find(c.says) != std::string::npos);
-      CHECK_FALSE(fs::exists(out));
-    }
-  }
+  for (const std::string sub : {"compare", "bsr"}) check_refused(cases, d.file(sub + "_out"), sub + small);
   const auto f = run_tapdyn("compare" + tiny + " --fit-m0 --fit-low 2 -o '" + d.file("fit") + "'");
   CHECK(f.status == 2);
   CHECK(f.err_lines() == 1);

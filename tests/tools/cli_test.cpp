@@ -11,11 +11,10 @@
 
 #include "support/files.hpp"
 #include "support/catch.hpp"
-#include "tools/run.hpp"
+#include "support/run.hpp"
 #include "tapdyn/core/table.hpp"
 
-using tapdyn::testing::run_tapdyn;
-using tapdyn::testing::TempDir;
+using namespace tapdyn::testing;
 namespace fs = std::filesystem;
 
 TEST_CASE("every subcommand has --help, exiting 0", "[unit]") {
@@ -34,12 +33,7 @@ TEST_CASE("every subcommand has --help, exiting 0", "[unit]") {
 TEST_CASE("bad input: one line on stderr, exit 2, no output file", "[unit]") {
   TempDir d("cli_bad");
   const std::string out = d.file("out.dat");
-  const std::string o = " -o '" + out + "'";
-  struct Case {
-    const char* args;
-    const char* says;
-  };
-  const Case cases[] = {
+  check_refused({
       {"sweep --system com-map --param gamma=0:1:10 --bogus", "bogus"},
       {"sweep --system nosuch --param gamma=0:1:10", "unknown system 'nosuch'"},
       {"sweep --system com-map --param gamma=0:1:10 --set zeta=1", "unknown parameter 'zeta'"},
@@ -60,16 +54,7 @@ TEST_CASE("bad input: one line on stderr, exit 2, no output file", "[unit]") {
       {"lyapunov --system henon --exponents 3", "exponents = 3"},
       {"scan2d --system henon --param a=0:1:3 --param2 b=0:1:0", "COUNT = 0"},
       {"orbit --system logistic --set r=5", "r = 5"},
-  };
-  for (const auto& c : cases) {
-    CAPTURE(c.args);
-    const auto r = run_tapdyn(std::string(c.args) + o);
-    CAPTURE(r.err);
-    CHECK(r.status == 2);
-    CHECK(r.err_lines() == 1);
-    CHECK(r.err.find(c.says) != std::string::npos);
-    CHECK_FALSE(fs::exists(out));
-  }
+  }, out);
   for (const auto& e : fs::directory_iterator(d.path)) FAIL("stray file " << e.path());
 }
 

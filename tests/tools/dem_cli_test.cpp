@@ -5,10 +5,9 @@
 #include "support/files.hpp"
 #include "support/catch.hpp"
 #include "tapdyn/core/table.hpp"
-#include "tools/run.hpp"
+#include "support/run.hpp"
 
-using tapdyn::testing::run_tapdyn;
-using tapdyn::testing::TempDir;
+using namespace tapdyn::testing;
 namespace fs = std::filesystem;
 
 namespace {

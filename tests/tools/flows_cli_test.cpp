@@ -7,13 +7,11 @@
 
 #include "support/files.hpp"
 #include "support/catch.hpp"
+#include "support/reference_values.hpp"
 #include "tapdyn/core/table.hpp"
-#include "tools/run.hpp"
+#include "support/run.hpp"
 
-using tapdyn::testing::data_lines;
-using tapdyn::testing::run_tapdyn;
-using tapdyn::testing::slurp;
-using tapdyn::testing::TempDir;
+using namespace tapdyn::testing;
 namespace fs = std::filesystem;
 
 namespace {
@@ -92,11 +90,7 @@ TEST_CASE("poincare on Lorenz z = 27: every row on the plane, times increasing",
 TEST_CASE("poincare bad input: one line, exit 2, no file", "[unit]") {
   TempDir d("poincare_bad");
   const std::string out = d.file("out.dat");
-  struct Case {
-    const char* args;
-    const char* says;
-  };
-  const Case cases[] = {
+  check_refused({
       {"poincare --system lorenz --plane 0*x=1", "normal"},
       {"poincare --system lorenz --plane w=1", "unknown variable 'w'"},
       {"poincare --system lorenz --plane z", "no '='"},
@@ -121,16 +115,7 @@ TEST_CASE("poincare bad input: one line, exit 2, no file", "[unit]") {
       {"poincare --system lorenz --plane z=27 --crossings 5 --max-dt 1e-320", "needs more than 1e12 steps"},
       {"lyapunov --system lorenz --time 10 --interval 10", "fewer QR intervals than --blocks"},
       {"lyapunov --system lorenz --time 10 --transient 1 --interval 1e-200", "more than 1e9 QR intervals"},
-  };
-  for (const auto& c : cases) {
-    CAPTURE(c.args);
-    const auto r = run_tapdyn(std::string(c.args) + " -o '" + out + "'");
-    CAPTURE(r.err);
-    CHECK(r.status == 2);
-    CHECK(r.err_lines() == 1);
-    CHECK(r.err.find(c.says) != std::string::npos);
-    CHECK_FALSE(fs::exists(out));
-  }
+  }, out);
   for (const auto& e : fs::directory_iterator(d.path)) FAIL("stray file " << e.path());
 }
 
@@ -250,8 +235,8 @@ TEST_CASE("dimension: --system and --input of the same orbit agree exactly", "[u
   CHECK(data_lines(c1) == data_lines(c2));
   CHECK(header_value(c1, "D2") == header_value(c2, "D2"));
   const double d2 = std::stod(header_value(c1, "D2"));
-  // 3000 points: a loose sanity window around 1.21 (the 2e4-point check is in tests/flows).
-  CHECK(std::abs(d2 - 1.21) < 0.1);
+  // 3000 points: a loose sanity window around 1.21 (the 2e4-point check is in tests/analysis).
+  CHECK(std::abs(d2 - tapdyn::reference::henon_correlation_dimension) < 0.1);
   const auto rows = tapdyn::read_table_rows(c1);
   int fitted = 0;
   for (const auto& row : rows) fitted += row[3] == 1.0;

@@ -5,7 +5,7 @@
 #include "support/files.hpp"
 #include "support/catch.hpp"
 #include "tapdyn/core/table.hpp"
-#include "tools/run.hpp"
+#include "support/run.hpp"
 
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;

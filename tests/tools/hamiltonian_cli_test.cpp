@@ -8,10 +8,9 @@
 #include "support/catch.hpp"
 #include "tapdyn/core/gnuplot.hpp"
 #include "tapdyn/core/table.hpp"
-#include "tools/run.hpp"
+#include "support/run.hpp"
 
-using tapdyn::testing::run_tapdyn;
-using tapdyn::testing::TempDir;
+using namespace tapdyn::testing;
 namespace fs = std::filesystem;
 
 TEST_CASE("hamiltonian and invariants have --help, exiting 0", "[unit]") {
@@ -32,10 +31,7 @@ TEST_CASE("hamiltonian: bad input is one line, exit 2, no file", "[unit]") {
     std::ofstream f(bad_case);
     f << "system = \"vortices\"\ngamma = [1.0, 1.0]\nx = [0.0, 0.0]\ny = [1.0, 1.0]\n";
   }
-  struct Case {
-    std::string args, says;
-  };
-  const Case cases[] = {
+  check_refused({
       {"hamiltonian --system fluid", "unknown system 'fluid'"},
       {"hamiltonian --scheme verlet", "unknown scheme 'verlet' for system vortices"},
       {"hamiltonian --system magnets --scheme pair", "unknown scheme 'pair' for system magnets"},
@@ -49,16 +45,7 @@ TEST_CASE("hamiltonian: bad input is one line, exit 2, no file", "[unit]") {
       {"hamiltonian --system bec --radius -1", "radius = -1"},
       {"invariants --tolerance 0", "tolerance = 0"},
       {"hamiltonian --bogus", "bogus"},
-  };
-  for (const auto& c : cases) {
-    CAPTURE(c.args);
-    const auto r = run_tapdyn(c.args + " -o '" + out + "'");
-    CAPTURE(r.err);
-    CHECK(r.status == 2);
-    CHECK(r.err_lines() == 1);
-    CHECK(r.err.find(c.says) != std::string::npos);
-    CHECK_FALSE(fs::exists(out));
-  }
+  }, out);
 }
 
 TEST_CASE("hamiltonian writes the trajectory with provenance and invariants", "[unit]") {

@@ -12,12 +12,9 @@
 
 #include "support/catch.hpp"
 #include "support/files.hpp"
-#include "tools/run.hpp"
+#include "support/run.hpp"
 
-using tapdyn::testing::data_lines;
-using tapdyn::testing::run_tapdyn;
-using tapdyn::testing::slurp;
-using tapdyn::testing::TempDir;
+using namespace tapdyn::testing;
 namespace fs = std::filesystem;
 
 namespace {
