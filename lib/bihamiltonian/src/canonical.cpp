@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <utility>
 
 #include "tapdyn/bihamiltonian/systems.hpp"
 #include "tapdyn/core/error.hpp"
@@ -10,6 +11,29 @@
 #include "tapdyn/hamiltonian/systems.hpp"
 
 namespace tapdyn::bihamiltonian {
+
+namespace {
+/// The conservation trajectory of a canonical system: from sample(seed) along H's flow
+/// (functions[0]), step dt for `duration`, and the note on what is conserved.
+CheckedSystem with_trajectory(CheckedSystem s, std::uint64_t seed, double dt, double duration, std::string note) {
+  s.initial = s.sample(seed);
+  s.flow_function = 0;
+  s.dt = dt;
+  s.duration = duration;
+  s.notes = {std::move(note)};
+  return s;
+}
+
+/// H of a lib/hamiltonian system as an analytic function (its gradient is the caller's).
+template <class System>
+Function hamiltonian_of(const System& sys) {
+  Function h;
+  h.name = "H";
+  h.source = DerivativeSource::analytic;
+  h.value = [sys](const Eigen::VectorXd& z) { return hamiltonian::hamiltonian(sys, z); };
+  return h;
+}
+}  // namespace
 
 CheckedSystem harmonic_chain(int n) {
   if (n < 1 || n > 64) throw InvalidArgument("harmonic-chain: n = " + std::to_string(n) + "; must be in [1, 64]");
@@ -52,12 +76,8 @@ CheckedSystem harmonic_chain(int n) {
     for (auto& c : x) c = u(rng);
     return x;
   };
-  s.initial = s.sample(12345);
-  s.flow_function = 0;
-  s.dt = 0.05;
-  s.duration = 20.0;
-  s.notes = {"constant bracket: Jacobi holds identically; quadratic invariants are conserved exactly by Gauss-Legendre"};
-  return s;
+  return with_trajectory(std::move(s), 12345, 0.05, 20.0,
+                         "constant bracket: Jacobi holds identically; quadratic invariants are conserved exactly by Gauss-Legendre");
 }
 
 namespace {
@@ -85,10 +105,7 @@ CheckedSystem vortices(int n) {
                   ", gamma_k = 1 + k/4, state (x_1, y_1, ...), bracket {x_k, y_k} = 1/gamma_k";
   s.dimension = 2 * n;
   s.structures.push_back(constant_structure("P0 weighted", weighted_matrix(pv.gamma, true)));
-  Function h;
-  h.name = "H";
-  h.source = DerivativeSource::analytic;
-  h.value = [pv](const Eigen::VectorXd& z) { return hamiltonian::hamiltonian(pv, z); };
+  Function h = hamiltonian_of(pv);
   h.gradient = [pv](const Eigen::VectorXd& z) {
     Eigen::VectorXd f(z.size());
     pv(z, f, 0.0);
@@ -137,12 +154,8 @@ CheckedSystem vortices(int n) {
     }
     return z;
   };
-  s.initial = s.sample(777);
-  s.flow_function = 0;
-  s.dt = 0.01;
-  s.duration = 10.0;
-  s.notes = {"Aref, Phys. Fluids 22, 393 (1979): H, I, Q, P conserved; {Q,P} = sum gamma, so only H, I, Q^2+P^2 are in involution"};
-  return s;
+  return with_trajectory(std::move(s), 777, 0.01, 10.0,
+                         "Aref, Phys. Fluids 22, 393 (1979): H, I, Q, P conserved; {Q,P} = sum gamma, so only H, I, Q^2+P^2 are in involution");
 }
 
 CheckedSystem magnets(int n, double trap) {
@@ -158,10 +171,7 @@ CheckedSystem magnets(int n, double trap) {
                   format_double(trap) + "; state (x_1..x_n, y_1..y_n), bracket {x_k, y_k} = 1/gamma_k";
   s.dimension = 2 * n;
   s.structures.push_back(constant_structure("P0 weighted", weighted_matrix(pm.gamma, false)));
-  Function h;
-  h.name = "H";
-  h.source = DerivativeSource::analytic;
-  h.value = [pm](const Eigen::VectorXd& z) { return hamiltonian::hamiltonian(pm, z); };
+  Function h = hamiltonian_of(pm);
   h.gradient = [pm](const Eigen::VectorXd& z) {
     const int m = pm.n_particles();
     Eigen::VectorXd f(z.size());
@@ -191,12 +201,8 @@ CheckedSystem magnets(int n, double trap) {
     for (int k = 0; k < n; ++k) z(n + k) = up(rng);
     return z;
   };
-  s.initial = s.sample(4242);
-  s.flow_function = 0;
-  s.dt = 0.005;
-  s.duration = 5.0;
-  s.notes = {"1/r magnets repel; no integrals beyond H and the momentum M are known for n >= 3 (none is claimed)"};
-  return s;
+  return with_trajectory(std::move(s), 4242, 0.005, 5.0,
+                         "1/r magnets repel; no integrals beyond H and the momentum M are known for n >= 3 (none is claimed)");
 }
 
 }  // namespace tapdyn::bihamiltonian

@@ -23,19 +23,28 @@ void set_pair(Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>& m, int i, int j,
   m(j, i) = -v;
 }
 
+/// The matrix of a bracket of the n-site lattice at x (scalar type of x, so that AD types pass
+/// through): zero, then `fill(m, index)` sets its antisymmetric pairs.
+template <class V, class Fill>
+auto bracket_matrix(int n, const V& x, Fill&& fill) {
+  using T = typename V::Scalar;
+  Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> m =
+      Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>::Zero(x.size(), x.size());
+  fill(m, TodaIndex{n});
+  return m;
+}
+
 struct Linear {
   int n;
   template <class V>
   auto operator()(const V& x) const {
-    using T = typename V::Scalar;
-    const TodaIndex ix{n};
-    Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> m =
-        Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>::Zero(x.size(), x.size());
-    for (int i = 0; i + 1 < n; ++i) {
-      set_pair<T>(m, ix.a(i), ix.b(i), T(-x(ix.a(i))));
-      set_pair<T>(m, ix.a(i), ix.b(i + 1), T(x(ix.a(i))));
-    }
-    return m;
+    return bracket_matrix(n, x, [&](auto& m, const TodaIndex& ix) {
+      using T = typename V::Scalar;
+      for (int i = 0; i + 1 < n; ++i) {
+        set_pair<T>(m, ix.a(i), ix.b(i), T(-x(ix.a(i))));
+        set_pair<T>(m, ix.a(i), ix.b(i + 1), T(x(ix.a(i))));
+      }
+    });
   }
 };
 
@@ -44,18 +53,16 @@ struct Quadratic {
   double half;
   template <class V>
   auto operator()(const V& x) const {
-    using T = typename V::Scalar;
-    const TodaIndex ix{n};
-    Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> m =
-        Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>::Zero(x.size(), x.size());
-    for (int i = 0; i + 1 < n; ++i) {
-      const T ai = x(ix.a(i));
-      if (i + 2 < n) set_pair<T>(m, ix.a(i), ix.a(i + 1), T(half * ai * x(ix.a(i + 1))));
-      set_pair<T>(m, ix.a(i), ix.b(i), T(-ai * x(ix.b(i))));
-      set_pair<T>(m, ix.a(i), ix.b(i + 1), T(ai * x(ix.b(i + 1))));
-      set_pair<T>(m, ix.b(i), ix.b(i + 1), T(2.0 * ai * ai));
-    }
-    return m;
+    return bracket_matrix(n, x, [&](auto& m, const TodaIndex& ix) {
+      using T = typename V::Scalar;
+      for (int i = 0; i + 1 < n; ++i) {
+        const T ai = x(ix.a(i));
+        if (i + 2 < n) set_pair<T>(m, ix.a(i), ix.a(i + 1), T(half * ai * x(ix.a(i + 1))));
+        set_pair<T>(m, ix.a(i), ix.b(i), T(-ai * x(ix.b(i))));
+        set_pair<T>(m, ix.a(i), ix.b(i + 1), T(ai * x(ix.b(i + 1))));
+        set_pair<T>(m, ix.b(i), ix.b(i + 1), T(2.0 * ai * ai));
+      }
+    });
   }
 };
 

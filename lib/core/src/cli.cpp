@@ -35,36 +35,32 @@ std::string flag_name(std::string_view field) {
   return f;
 }
 
-void bind_option(CLI::App& app, std::string_view field, long long& ref, const std::string& help) {
+namespace {
+/// The flag of `field`, setting `ref = parse(text, flag)`; its help shows the current value.
+template <class T, class Parse>
+void bind_parsed(CLI::App& app, std::string_view field, T& ref, const std::string& help, const char* type, Parse parse) {
   const std::string flag = flag_name(field);
   app.add_option_function<std::string>(
-         flag, [&ref, flag](const std::string& s) { ref = parse_integer(s, flag); }, help)
-      ->type_name("N")
+         flag, [&ref, flag, parse](const std::string& s) { ref = parse(s, flag); }, help)
+      ->type_name(type)
       ->default_str(default_text(ref));
+}
+}  // namespace
+
+void bind_option(CLI::App& app, std::string_view field, long long& ref, const std::string& help) {
+  bind_parsed(app, field, ref, help, "N", [](const std::string& s, const std::string& flag) { return parse_integer(s, flag); });
 }
 
 void bind_option(CLI::App& app, std::string_view field, int& ref, const std::string& help) {
-  const std::string flag = flag_name(field);
-  app.add_option_function<std::string>(
-         flag,
-         [&ref, flag](const std::string& s) {
-           const long long v = parse_integer(s, flag);
-           if (v < -2147483647LL || v > 2147483647LL) {
-             throw InvalidArgument(flag + " = " + s + "; must fit in a 32-bit integer");
-           }
-           ref = static_cast<int>(v);
-         },
-         help)
-      ->type_name("N")
-      ->default_str(default_text(ref));
+  bind_parsed(app, field, ref, help, "N", [](const std::string& s, const std::string& flag) {
+    const long long v = parse_integer(s, flag);
+    if (v < -2147483647LL || v > 2147483647LL) throw InvalidArgument(flag + " = " + s + "; must fit in a 32-bit integer");
+    return static_cast<int>(v);
+  });
 }
 
 void bind_option(CLI::App& app, std::string_view field, double& ref, const std::string& help) {
-  const std::string flag = flag_name(field);
-  app.add_option_function<std::string>(
-         flag, [&ref, flag](const std::string& s) { ref = parse_double(s, flag); }, help)
-      ->type_name("X")
-      ->default_str(default_text(ref));
+  bind_parsed(app, field, ref, help, "X", [](const std::string& s, const std::string& flag) { return parse_double(s, flag); });
 }
 
 void bind_option(CLI::App& app, std::string_view field, bool& ref, const std::string& help) {

@@ -14,12 +14,20 @@ namespace {
 using detail::is_magnets;
 using detail::space_dimension;
 
+/// The initial state of a run and how it is laid out: n bodies in d dimensions, magnets as
+/// (positions, momenta), vortices as (x, y) pairs.
+struct Layout {
+  const Eigen::VectorXd& z;
+  bool magnets;
+  int n, d;
+  explicit Layout(const RunOutput& o)
+      : z(o.result.states.front()), magnets(is_magnets(o.system)), n(static_cast<int>(o.gamma.size())),
+        d(space_dimension(o.system)) {}
+};
+
 double scale_linear(const RunOutput& o) {
-  const auto& z = o.result.states.front();
+  const auto [z, magnets, n, d] = Layout(o);
   double s = 0.0;
-  const bool magnets = is_magnets(o.system);
-  const int n = static_cast<int>(o.gamma.size());
-  const int d = space_dimension(o.system);
   for (int k = 0; k < n; ++k) {
     const Eigen::Index off = magnets ? static_cast<Eigen::Index>(n * d + k * d) : 2 * k;
     s += std::abs(o.gamma[static_cast<std::size_t>(k)]) * z.segment(off, d).norm();
@@ -27,11 +35,8 @@ double scale_linear(const RunOutput& o) {
   return s > 0.0 ? s : 1.0;
 }
 double scale_angular(const RunOutput& o) {
-  const auto& z = o.result.states.front();
+  const auto [z, magnets, n, d] = Layout(o);
   double s = 0.0;
-  const bool magnets = is_magnets(o.system);
-  const int n = static_cast<int>(o.gamma.size());
-  const int d = space_dimension(o.system);
   for (int k = 0; k < n; ++k) {
     const double g = std::abs(o.gamma[static_cast<std::size_t>(k)]);
     if (magnets) s += g * z.segment(k * d, d).norm() * z.segment(n * d + k * d, d).norm();

@@ -8,28 +8,24 @@
 #include <memory>
 #include <vector>
 
-#include "tapdyn/core/runtime_system.hpp"
-#include "tapdyn/core/system.hpp"
+#include "tapdyn/core/runtime_binding.hpp"
 #include "tapdyn/core/wrap.hpp"
 
 namespace tapdyn::maps {
 
 template <int D>
-class RuntimeMap {
+class RuntimeMap : public RuntimeBinding {
  public:
   using State = Eigen::Matrix<double, D, 1>;
   RuntimeMap() = default;
   /// `info` is a registry entry (stable for the life of the process); parameters at its defaults.
   RuntimeMap(std::shared_ptr<const RuntimeSystem> sys, const SystemInfo* info)
-      : sys_(std::move(sys)), info_(info), kernel_(sys_->f_kernel()), jkernel_(sys_->jacobian_kernel()),
-        dynamic_domains_(sys_->domains_depend_on_parameters()) {
-    for (const auto& p : info_->parameters) p_.push_back(p.default_value);
+      : RuntimeBinding(std::move(sys), info), dynamic_domains_(sys_->domains_depend_on_parameters()) {
     sys_->domains(p_.data(), periods_.data(), offsets_.data());
   }
   State operator()(const State& x) const {
     State y;
-    if (kernel_ != nullptr) kernel_(x.data(), p_.data(), 0.0, y.data());
-    else sys_->f(x.data(), p_.data(), 0.0, y.data());
+    f(x.data(), 0.0, y.data());
     State per = periods_, off = offsets_;
     if (dynamic_domains_) sys_->domains(p_.data(), per.data(), off.data());
     for (int i = 0; i < D; ++i)
@@ -38,8 +34,7 @@ class RuntimeMap {
   }
   Eigen::Matrix<double, D, D> jacobian(const State& x) const {
     Eigen::Matrix<double, D, D, (D == 1 ? Eigen::ColMajor : Eigen::RowMajor)> j;  // row-major, as the kernel writes
-    if (jkernel_ != nullptr) jkernel_(x.data(), p_.data(), 0.0, j.data());
-    else sys_->jacobian(x.data(), p_.data(), 0.0, j.data());
+    jacobian_row_major(x.data(), 0.0, j.data());
     return j;
   }
   /// Circle periods at the current parameters (0: not a circle).
@@ -50,22 +45,8 @@ class RuntimeMap {
     return per;
   }
   long long piece(const State& x) const { return sys_->piece(x.data(), p_.data(), 0.0); }
-  const SystemInfo& info() const { return *info_; }
-
-  /// v(spec, field) for each parameter, in the file's order (as the built-in maps' visitors).
-  template <class Self, class V>
-  static void visit_parameters(Self& m, V&& v) {
-    for (std::size_t i = 0; i < m.p_.size(); ++i) {
-      const ParameterInfo& p = m.info_->parameters[i];
-      v(ParameterSpec{p.name.c_str(), p.min, p.max, p.min_open, p.max_open, p.units.c_str(), p.help.c_str()}, m.p_[i]);
-    }
-  }
 
  private:
-  std::shared_ptr<const RuntimeSystem> sys_;
-  const SystemInfo* info_ = nullptr;
-  std::vector<double> p_;
-  RuntimeSystem::Kernel kernel_ = nullptr, jkernel_ = nullptr;
   bool dynamic_domains_ = false;
   State periods_ = State::Zero(), offsets_ = State::Zero();
 };

@@ -26,6 +26,24 @@ struct TapBallEvents {
   bool failed = false;       ///< the event search failed (root bracketing or an impact limit)
 };
 
+namespace detail {
+/// The tap's parameters a_cm, tau_s, T_s (the floor's half sine and its period), first in
+/// the catalogue order of every tapped-ball map.
+template <class Self, class V>
+void visit_tap_floor(Self& m, V& v) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  v(ParameterSpec{"a_cm", 0, inf, true, false, "cm", "tap amplitude a (half sine a sin(pi s/tau))"}, m.a);
+  v(ParameterSpec{"tau_s", 0, inf, true, false, "s", "tap duration tau"}, m.tau);
+  v(ParameterSpec{"T_s", 0, inf, true, false, "s", "tap period T (>= tau_s)"}, m.period);
+}
+/// One tap per period: throws InvalidArgument unless T_s >= tau_s.
+inline void check_one_tap_per_period(const std::string& name, double period, double tau) {
+  if (period < tau)
+    throw InvalidArgument(name + " parameter T_s = " + format_double(period) + " s; must be >= tau_s = " +
+                          format_double(tau) + " s (one tap per period)");
+}
+}  // namespace detail
+
 /// Exact tap-to-tap map of a ball on a floor driven by half-sine taps with rest between them:
 ///   y_f(s) = a sin(π s/τ) for 0 <= s < τ, 0 for τ <= s < T   (s = time since the tap's start),
 /// the DEM's `periodic` floor (lib/dem/floor.hpp). The state is the ball's height above the floor's
@@ -74,18 +92,12 @@ struct TappedBallMap {
   template <class Self, class V>
   static void visit_parameters(Self& m, V&& v) {
     constexpr double inf = std::numeric_limits<double>::infinity();
-    v(ParameterSpec{"a_cm", 0, inf, true, false, "cm", "tap amplitude a (half sine a sin(pi s/tau))"}, m.a);
-    v(ParameterSpec{"tau_s", 0, inf, true, false, "s", "tap duration tau"}, m.tau);
-    v(ParameterSpec{"T_s", 0, inf, true, false, "s", "tap period T (>= tau_s)"}, m.period);
+    detail::visit_tap_floor(m, v);
     v(ParameterSpec{"e", 0, 1, true, true, "1", "restitution of every impact (launch too)"}, m.e);
     v(ParameterSpec{"g_cm_s2", 0, inf, true, false, "cm/s^2", "gravitational acceleration"}, m.g);
   }
   /// One tap per period: throws InvalidArgument unless T_s >= tau_s (called by make_map).
-  void check_parameters() const {
-    if (period < tau)
-      throw InvalidArgument(std::string(describe().name) + " parameter T_s = " + format_double(period) +
-                            " s; must be >= tau_s = " + format_double(tau) + " s (one tap per period)");
-  }
+  void check_parameters() const { detail::check_one_tap_per_period(describe().name, period, tau); }
 };
 
 /// TappedBallMap with two restitutions: e for the impacts of a flying ball, e_launch for a ball
@@ -117,20 +129,14 @@ struct TappedBallTwoRestitutionMap {
   template <class Self, class V>
   static void visit_parameters(Self& m, V&& v) {
     constexpr double inf = std::numeric_limits<double>::infinity();
-    v(ParameterSpec{"a_cm", 0, inf, true, false, "cm", "tap amplitude a (half sine a sin(pi s/tau))"}, m.a);
-    v(ParameterSpec{"tau_s", 0, inf, true, false, "s", "tap duration tau"}, m.tau);
-    v(ParameterSpec{"T_s", 0, inf, true, false, "s", "tap period T (>= tau_s)"}, m.period);
+    detail::visit_tap_floor(m, v);
     v(ParameterSpec{"e", 0, 1, true, true, "1", "restitution of a flying ball's impacts"}, m.e);
     v(ParameterSpec{"e_launch", 0, 1, false, false, "1",
                     "restitution of the launch of a ball resting on the floor (the tap's velocity jumps)"}, m.e_launch);
     v(ParameterSpec{"g_cm_s2", 0, inf, true, false, "cm/s^2", "gravitational acceleration"}, m.g);
   }
   /// One tap per period: throws InvalidArgument unless T_s >= tau_s (called by make_map).
-  void check_parameters() const {
-    if (period < tau)
-      throw InvalidArgument(std::string(describe().name) + " parameter T_s = " + format_double(period) +
-                            " s; must be >= tau_s = " + format_double(tau) + " s (one tap per period)");
-  }
+  void check_parameters() const { detail::check_one_tap_per_period(describe().name, period, tau); }
 };
 
 }  // namespace tapdyn::maps
