@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: MIT
 # Modules form a DAG (docs/design.md): core <- maps, flows, dem, bsr, hamiltonian;
-# analysis sees only core's concepts; app (the application layer: run by name, write, plot)
+# analysis sees only core's concepts; flows uses analysis's QR Lyapunov loop (qr_spectrum.hpp); app (the application layer: run by name, write, plot)
 # may use all of them and nothing depends on it but tools/. bihamiltonian uses core and hamiltonian.
 # Each lib/<module>/CMakeLists.txt is one tapdyn_add_module() call (cmake/TapdynModule.cmake):
 # target tapdyn::<module>, installed and exported.
