@@ -4,6 +4,7 @@
 // against the catalogue, the provenance of the system, orbit tallies, and one evaluation
 // (orbit + Lyapunov) of a map from one initial condition.
 #include <charconv>
+#include <type_traits>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,14 @@ inline void append_int(std::string& out, long long v) {
   out.append(buf, end);
 }
 
+/// Appends " v_0 v_1 …" (shortest round-trip numbers) for the components of `x`.
+template <class V>
+void append_values(std::string& out, const V& x) {
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    out += ' ';
+    append_double(out, x(i));
+  }
+}
 
 inline std::vector<Assignment> sets_with(const std::vector<Assignment>& sets, const std::string& name, double v) {
   std::vector<Assignment> out = sets;
@@ -214,6 +223,23 @@ Evaluation<M> evaluate(const M& map, const state_t<M>& x0, const analysis::Orbit
     }
   }
   return e;
+}
+
+/// Runs `typed(std::type_identity<M>{})` for the type M of catalogue map `system` with `sets`
+/// (one std::visit, outside the hot loops) between the digest marks of a shard's files: a
+/// shard's body ends in a line with its row count and hash, which merge verifies.
+template <class Typed>
+Tally run_typed_on_files(const std::string& system, const std::vector<Assignment>& sets, const Shard& shard,
+                         AtomicFile& out, AtomicFile* second, Typed&& typed) {
+  if (!shard.whole()) {
+    out.start_digest();
+    if (second) second->start_digest();
+  }
+  const Tally t = std::visit([&](const auto& m) { return typed(std::type_identity<std::decay_t<decltype(m)>>{}); },
+                             maps::make_map(system, sets));
+  out.finish_digest();
+  if (second) second->finish_digest();
+  return t;
 }
 
 inline SweepSummary to_summary(const Tally& t) {

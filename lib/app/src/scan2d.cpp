@@ -87,14 +87,8 @@ Tally scan_typed(const ScanConfig& c, const SystemInfo& entry, AtomicFile& out, 
         append_double(r, v2);
         r += ' ';
         append_int(r, e.orb.period);
-        for (int i = 0; i < e.ly.exponents.size(); ++i) {
-          r += ' ';
-          append_double(r, e.ly.exponents(i));
-        }
-        for (int i = 0; i < e.ly.standard_errors.size(); ++i) {
-          r += ' ';
-          append_double(r, e.ly.standard_errors(i));
-        }
+        append_values(r, e.ly.exponents);
+        append_values(r, e.ly.standard_errors);
         r += '\n';
       },
       out, status_out, tally);
@@ -117,20 +111,9 @@ SweepSummary run_scan2d(const ScanConfig& c, Provenance base, AtomicFile& out, A
   const std::string header = table_header(base, scan_columns(c));
   out.write(header);
   if (status) status->write(table_header(base, {c.param.name, c.param2.name, "status", "period", "iterations"}));
-  // A shard's body ends in a line with its row count and hash, which merge verifies.
-  if (!c.shard.whole()) {
-    out.start_digest();
-    if (status) status->start_digest();
-  }
-  const AnyMap proto = maps::make_map(c.system, c.sets);
-  const Tally t = std::visit(
-      [&](const auto& m) {
-        using M = std::decay_t<decltype(m)>;
-        return scan_typed<M>(c, entry, out, status, header);
-      },
-      proto);
-  out.finish_digest();
-  if (status) status->finish_digest();
+  const Tally t = run_typed_on_files(c.system, c.sets, c.shard, out, status, [&](auto type) {
+    return scan_typed<typename decltype(type)::type>(c, entry, out, status, header);
+  });
   return to_summary(t);
 }
 

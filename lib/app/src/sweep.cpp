@@ -43,10 +43,7 @@ void one_orbit(const SweepConfig& c, const M& map, double pval, int ic_index, co
   append_double(orbit_rows, pval);
   orbit_rows += ' ';
   append_int(orbit_rows, ic_index);
-  for (int i = 0; i < x0.size(); ++i) {
-    orbit_rows += ' ';
-    append_double(orbit_rows, x0(i));
-  }
+  append_values(orbit_rows, x0);
   orbit_rows += ' ';
   append_int(orbit_rows, code(status));
   orbit_rows += ' ';
@@ -59,14 +56,8 @@ void one_orbit(const SweepConfig& c, const M& map, double pval, int ic_index, co
   tail += ' ';
   append_int(tail, orb.period);
   if (c.lyapunov) {
-    for (int i = 0; i < ly.exponents.size(); ++i) {
-      tail += ' ';
-      append_double(tail, ly.exponents(i));
-    }
-    for (int i = 0; i < ly.standard_errors.size(); ++i) {
-      tail += ' ';
-      append_double(tail, ly.standard_errors(i));
-    }
+    append_values(tail, ly.exponents);
+    append_values(tail, ly.standard_errors);
   }
   tail += '\n';
   long long n = c.orbit.transient;
@@ -77,10 +68,7 @@ void one_orbit(const SweepConfig& c, const M& map, double pval, int ic_index, co
     append_int(rows, ic_index);
     rows += ' ';
     append_int(rows, n);
-    for (int i = 0; i < x.size(); ++i) {
-      rows += ' ';
-      append_double(rows, x(i));
-    }
+    append_values(rows, x);
     rows += tail;
   }
 }
@@ -227,20 +215,9 @@ SweepSummary run_validated_sweep(const SweepConfig& c, Provenance base, AtomicFi
   const std::string header = table_header(base, sweep_columns(c));
   points.write(header);
   if (orbits) orbits->write(table_header(base, orbit_columns(c.param.name, entry)));
-  // A shard's body ends in a line with its row count and hash, which merge verifies.
-  if (!c.shard.whole()) {
-    points.start_digest();
-    if (orbits) orbits->start_digest();
-  }
-  const AnyMap proto = maps::make_map(c.system, c.sets);
-  const Tally t = std::visit(
-      [&](const auto& m) {
-        using M = std::decay_t<decltype(m)>;
-        return sweep_typed<M>(c, entry, points, orbits, show_progress, header);
-      },
-      proto);
-  points.finish_digest();
-  if (orbits) orbits->finish_digest();
+  const Tally t = run_typed_on_files(c.system, c.sets, c.shard, points, orbits, [&](auto type) {
+    return sweep_typed<typename decltype(type)::type>(c, entry, points, orbits, show_progress, header);
+  });
   return to_summary(t);
 }
 
