@@ -15,10 +15,6 @@ std::string flow_lyapunov_report(const flows::AnyFlow& flow, const std::vector<s
   const int d = flows::dimension(flow);
   const int k = o.exponents == 0 ? d : o.exponents;
   std::string t;
-  const auto pad = [](std::string s, std::size_t w) {
-    if (s.size() < w) s.insert(0, w - s.size(), ' ');
-    return s;
-  };
   for (std::size_t i = 0; i < results.size(); ++i) {
     const auto& r = results[i];
     std::string ic;
@@ -27,16 +23,7 @@ std::string flow_lyapunov_report(const flows::AnyFlow& flow, const std::vector<s
          " transient, QR every " + format_double(o.interval) + ", " + std::to_string(o.blocks) + " blocks, " +
          std::string(flows::to_string(o.integrator.method)) + " rtol " + format_double(o.integrator.rtol) + " atol " +
          format_double(o.integrator.atol) + "\n";
-    if (r.status != Status::ok) {
-      t += "  status " + std::string(to_string(r.status)) + ": " + r.message + "\n";
-      continue;
-    }
-    t += "  i  " + pad("lambda_i (per unit time)", 26) + pad("stderr", 12) + "\n";
-    for (int j = 0; j < r.exponents.size(); ++j) {
-      char se[32];
-      std::snprintf(se, sizeof se, "%.3g", r.standard_errors(j));
-      t += "  " + std::to_string(j + 1) + "  " + pad(format_double(r.exponents(j)), 26) + pad(se, 12) + "\n";
-    }
+    if (!append_exponent_report(t, r, "lambda_i (per unit time)", 26)) continue;
     if (k == d) {
       t += "  sum = " + format_double(r.exponents.sum());
       if (!e.divergence.empty())

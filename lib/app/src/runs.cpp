@@ -77,10 +77,6 @@ std::vector<OrbitRun> orbit_runs(const RunSpec& s, const analysis::OrbitOptions&
 namespace tapdyn::app {
 
 namespace {
-std::string pad(std::string s, std::size_t w) {
-  if (s.size() < w) s.insert(0, w - s.size(), ' ');
-  return s;
-}
 int n_exponents(const analysis::LyapunovOptions& o, const RunSpec& s) {
   return o.exponents == 0 ? static_cast<int>(maps::find_map(s.system).variables.size()) : o.exponents;
 }
@@ -96,16 +92,7 @@ std::string lyapunov_report(const RunSpec& s, const analysis::LyapunovOptions& o
     for (std::size_t j = 0; j < ics[i].size(); ++j) ic += (j ? ", " : "") + format_double(ics[i][j]);
     t += s.system + " from (" + ic + "): " + std::to_string(o.iterations) + " iterations after " +
          std::to_string(o.transient) + " transient, " + std::to_string(o.blocks) + " blocks\n";
-    if (r.status != Status::ok) {
-      t += "  status " + std::string(to_string(r.status)) + ": " + r.message + "\n";
-      continue;
-    }
-    t += "  i  " + pad("lambda_i", 22) + pad("stderr", 12) + "\n";
-    for (int j = 0; j < r.exponents.size(); ++j) {
-      char se[32];
-      std::snprintf(se, sizeof se, "%.3g", r.standard_errors(j));
-      t += "  " + std::to_string(j + 1) + "  " + pad(format_double(r.exponents(j)), 22) + pad(se, 12) + "\n";
-    }
+    if (!append_exponent_report(t, r, "lambda_i", 22)) continue;
     if (r.exponents.size() == static_cast<Eigen::Index>(ics[i].size())) {
       t += "  sum = " + format_double(r.exponents.sum()) + "   <ln|det J|> = " + format_double(r.mean_log_det) +
            "   Kaplan-Yorke dimension = " + format_double(analysis::kaplan_yorke_dimension(r.exponents)) + "\n";

@@ -2,6 +2,7 @@
 #pragma once
 /// Single runs on catalogue maps (by name): orbits and Lyapunov spectra from a list of
 /// initial conditions, with the provenance of each.
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,28 @@ namespace tapdyn::app {
 /// with standard errors, and for full spectra the sum, ⟨ln|det J|⟩ and the Kaplan–Yorke dimension.
 std::string lyapunov_report(const RunSpec& s, const analysis::LyapunovOptions& o,
                             const std::vector<analysis::LyapunovResult>& results);
+
+/// Appends the report of one spectrum R (status, message, exponents, standard_errors): its status
+/// line if it failed (then returns false), else one line per exponent, i, λ_i under `title` and
+/// the standard error (3 digits), right-aligned in `width` and 12 characters.
+template <class R>
+bool append_exponent_report(std::string& t, const R& r, const std::string& title, std::size_t width) {
+  const auto pad = [](std::string s, std::size_t w) {
+    if (s.size() < w) s.insert(0, w - s.size(), ' ');
+    return s;
+  };
+  if (r.status != Status::ok) {
+    t += "  status " + std::string(to_string(r.status)) + ": " + r.message + "\n";
+    return false;
+  }
+  t += "  i  " + pad(title, width) + pad("stderr", 12) + "\n";
+  for (int j = 0; j < r.exponents.size(); ++j) {
+    char se[32];
+    std::snprintf(se, sizeof se, "%.3g", r.standard_errors(j));
+    t += "  " + std::to_string(j + 1) + "  " + pad(format_double(r.exponents(j)), width) + pad(se, 12) + "\n";
+  }
+  return true;
+}
 
 /// Column names ic, lambda_1..k, stderr_1..k and one row per result whose status is ok
 /// (`ic` is the index into the initial conditions). R has status, exponents, standard_errors.
