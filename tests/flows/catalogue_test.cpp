@@ -110,7 +110,7 @@ TEST_CASE("section run: time limit keeps the crossings found and says so", "[uni
   CHECK(run.points.back().time <= 20.0);
   CHECK_THAT(run.message, Catch::Contains("found " + std::to_string(run.points.size()) + " of 1000"));
   r.plane = parse_plane("z=1000", find_flow("lorenz").variables);
-  const auto never = run_section(f, Eigen::Vector3d(1, 1, 1), r);
+  const auto never = run_section(make_flow("lorenz"), Eigen::Vector3d(1, 1, 1), r);
   CHECK(never.status == Status::not_converged);
   CHECK(never.points.empty());
 }
