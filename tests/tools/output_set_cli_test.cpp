@@ -12,7 +12,7 @@
 
 #include "support/catch.hpp"
 #include "support/files.hpp"
-#include "tools/run.hpp"
+#include "support/run.hpp"
 
 using tapdyn::testing::run_tapdyn;
 using tapdyn::testing::slurp;

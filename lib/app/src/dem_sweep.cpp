@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <utility>
 #include <cmath>
 #include <type_traits>
 
@@ -126,6 +127,10 @@ std::vector<std::string> dem_sweep_columns(const DemSweepConfig& c) {
 
 DemSweepSummary run_dem_sweep(const DemSweepConfig& c, Provenance base, AtomicFile& out) {
   validate(c);
+  return run_validated_dem_sweep(c, std::move(base), out);
+}
+
+DemSweepSummary run_validated_dem_sweep(const DemSweepConfig& c, Provenance base, AtomicFile& out) {
   detail::describe_case(prepared(c.base, c.taps), base, "case ", c.param.name);
   base.add("system", std::string("dem-column (lib/dem: Walton-Braun column, section events per tap)"));
   base.add("param " + c.param.name, c.param.to_string() + " (" + std::string(to_string(c.param.scale)) + ")");

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// The BSR scheme: kernel, right-hand side, boundaries, initial state and one step (advance).
 #include "tapdyn/bsr/bsr.hpp"
 
 #include <algorithm>
@@ -7,15 +8,14 @@
 #include <numbers>
 #include <utility>
 
+#include "checks.hpp"
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/number.hpp"
 
 namespace tapdyn::bsr {
-namespace {
+using detail::bad;
 
-[[noreturn]] void bad(const std::string& field, double value, const std::string& rule) {
-  throw InvalidArgument(field + " = " + format_double(value) + "; " + rule);
-}
+namespace {
 
 long long kernel_half_width(const BsrParams& p) { return 2 * p.cells_per_radius; }  // J: 2r = J h
 long long ghosts(const BsrParams& p) { return std::max<long long>(kernel_half_width(p), 2); }
@@ -211,16 +211,6 @@ void validate(const BsrParams& p) {
   tapdyn::validate(p.floor);
 }
 
-void validate(const RunOptions& o) {
-  if (!(o.duration >= 0.0 && std::isfinite(o.duration))) bad("RunOptions::duration", o.duration, "must be >= 0");
-  if (!(o.output_interval > 0.0)) bad("RunOptions::output_interval", o.output_interval, "must be > 0");
-  if (!(o.courant > 0.0 && o.courant <= max_courant))
-    bad("RunOptions::courant", o.courant, "must be in (0, " + format_double(max_courant) + "]");
-  if (!(o.negative_density_tolerance >= 0.0))
-    bad("RunOptions::negative_density_tolerance", o.negative_density_tolerance, "must be >= 0");
-  if (o.max_steps < 1) bad("RunOptions::max_steps", static_cast<double>(o.max_steps), "must be >= 1");
-}
-
 double cell_centre(const BsrParams& p, long long i) { return (static_cast<double>(i) + 0.5) * p.cell(); }
 
 double initial_density(double xi, long long n_spheres, double diameter) {
@@ -228,12 +218,6 @@ double initial_density(double xi, long long n_spheres, double diameter) {
   return (xi >= 0.0 && xi < top) ? (2.0 / diameter) * (1.0 - xi / top) : 0.0;
 }
 
-double hydrostatic_m0(const BsrParams& p, long long n_spheres) {
-  if (!(p.gravity > 0.0)) bad("BsrParams::gravity", p.gravity, "must be > 0 for a hydrostatic column");
-  if (n_spheres < 1) bad("n_spheres", static_cast<double>(n_spheres), "must be >= 1");
-  const double dbar = 0.5 * (1.0 + p.restitution * p.restitution);
-  return 2.0 * p.k1 * dbar * p.diameter / (3.0 * p.mass() * p.gravity * static_cast<double>(n_spheres));
-}
 
 BsrState initial_state(const BsrParams& p, long long n_spheres) {
   validate(p);
@@ -324,189 +308,6 @@ double mass_coordinate(const BsrState& s, const BsrParams& p, double xi) {
     m += s.rho[i] * std::min(h, xi - lo);
   }
   return m;
-}
-
-RelaxResult relax_column(const BsrParams& p0, const BsrState& start, const RelaxOptions& o) {
-  BsrParams p = p0;
-  p.floor = Floor{};  // fixed floor
-  p.source_u = nullptr;
-  p.source_rho = nullptr;
-  validate(p);
-  if (!(o.duration > 0.0 && std::isfinite(o.duration))) bad("RelaxOptions::duration", o.duration, "must be > 0");
-  if (!(o.drag >= 0.0 && std::isfinite(o.drag))) bad("RelaxOptions::drag", o.drag, "must be >= 0");
-  if (!(o.courant > 0.0 && o.courant <= max_courant)) bad("RelaxOptions::courant", o.courant, "must be in (0, 1]");
-  if (!(o.check_interval > 0.0 && std::isfinite(o.check_interval)))
-    bad("RelaxOptions::check_interval", o.check_interval, "must be > 0");
-  if (!(o.tolerance >= 0.0)) bad("RelaxOptions::tolerance", o.tolerance, "must be >= 0");
-  if (static_cast<long long>(start.rho.size()) != p.n_cells())
-    throw InvalidArgument("relax_column: state has " + std::to_string(start.rho.size()) + " cells; params need " +
-                          std::to_string(p.n_cells()));
-  if (o.drag > 0.0) {
-    p.drag = o.drag;
-  } else {
-    // c(0)² = g H for the hydrostatic column; fundamental ω1 ≈ π c/(2H), critically damped at γ = 2ω1.
-    double top = 0.0;
-    for (std::size_t i = 0; i < start.rho.size(); ++i)
-      if (start.rho[i] > 0.0) top = cell_centre(p, static_cast<long long>(i));
-    const double H = std::max(top, p.diameter);
-    p.drag = 2.0 * std::numbers::pi * std::sqrt(p.gravity * H) / (2.0 * H);
-  }
-  BsrState s = start;
-  s.t = 0.0;
-  std::fill(s.u.begin(), s.u.end(), 0.0);
-  RelaxResult r;
-  r.drag = p.drag;
-  // The column's velocity: cells with ρ >= edge_fraction × max ρ (the thin edge layer above them
-  // carries a negligible mass and a numerical precursor flux; docs/bsr.md).
-  auto umax = [&s, &p]() {
-    double v = 0.0, rmax = 0.0;
-    for (double x : s.rho) rmax = std::max(rmax, x);
-    for (std::size_t i = 0; i < s.u.size(); ++i)
-      if (s.rho[i] >= p.edge_fraction * rmax) v = std::max(v, std::abs(s.u[i]));
-    return v;
-  };
-  // Profile change over the last check interval: a snapshot on the first step at or after
-  // duration − check_interval (the start if the run is shorter), compared with the end state.
-  std::vector<double> snapshot = s.rho;
-  double snapshot_t = 0.0;
-  bool snapped = !(o.duration > o.check_interval);
-  while (s.t < o.duration) {
-    advance(s, p, std::min(max_time_step(s, p, o.courant), o.duration - s.t + 1e-300));
-    ++r.steps;
-    if (!snapped && s.t >= o.duration - o.check_interval) {
-      snapshot = s.rho;
-      snapshot_t = s.t;
-      snapped = true;
-    }
-    for (std::size_t i = 0; i < s.rho.size(); ++i)
-      if (!std::isfinite(s.rho[i]) || !std::isfinite(s.u[i])) {
-        r.status = Status::non_finite;
-        r.time = s.t;
-        r.residual_velocity = umax();
-        r.state = s;
-        return r;
-      }
-  }
-  {
-    double dm = 0.0, rm = 0.0;
-    for (std::size_t i = 0; i < s.rho.size(); ++i) {
-      dm = std::max(dm, std::abs(s.rho[i] - snapshot[i]));
-      rm = std::max(rm, s.rho[i]);
-    }
-    r.profile_change = rm > 0.0 ? dm / rm : 0.0;
-    r.profile_interval = s.t - snapshot_t;
-  }
-  r.status = r.profile_change <= o.tolerance ? Status::ok : Status::not_converged;
-  r.time = s.t;
-  r.residual_velocity = umax();
-  for (std::size_t i = 0; i < s.rho.size(); ++i) r.kinetic_energy += 0.5 * p.mass() * s.rho[i] * s.u[i] * s.u[i] * p.cell();
-  s.t = 0.0;
-  s.u.assign(s.u.size(), -floor_velocity(p0.floor, 0.0));
-  s.markers = start.markers;
-  r.state = std::move(s);
-  return r;
-}
-
-double RunResult::cell_steps_per_second() const {
-  return wall_seconds > 0.0 ? static_cast<double>(cells) * static_cast<double>(steps) / wall_seconds : 0.0;
-}
-
-RunResult run(const BsrParams& p, const BsrState& s0, const RunOptions& o) {
-  validate(p);
-  validate(o);
-  const long long n = p.n_cells();
-  if (static_cast<long long>(s0.rho.size()) != n || s0.u.size() != s0.rho.size())
-    throw InvalidArgument("bsr::run: state has " + std::to_string(s0.rho.size()) + " cells; params need " +
-                          std::to_string(n));
-  RunResult r;
-  r.cells = n;
-  BsrState s = s0;
-  const double t_end = s0.t + o.duration;
-  // Floor velocity jumps (half-sine starts and ends, a vibration's start): u_rel −= Δẏ0 there.
-  std::vector<std::pair<double, double>> jumps;
-  const Floor& fl = p.floor;
-  if (fl.motion == FloorMotion::single_tap || fl.motion == FloorMotion::periodic) {
-    const double dv = fl.amplitude * std::numbers::pi / fl.duration;
-    for (long long k = 0;; ++k) {
-      const double ts = tap_start(fl, k);
-      if (ts < 0.0 || ts > t_end) break;
-      if (ts > s0.t) jumps.emplace_back(ts, dv);
-      if (ts + fl.duration > s0.t && ts + fl.duration <= t_end) jumps.emplace_back(ts + fl.duration, dv);
-    }
-  } else if (fl.motion == FloorMotion::vibration && fl.start > s0.t && fl.start <= t_end) {
-    jumps.emplace_back(fl.start, 2.0 * std::numbers::pi * fl.frequency * fl.amplitude);
-  }
-  std::sort(jumps.begin(), jumps.end());
-  double rho_ref = 0.0;
-  for (double v : s0.rho) rho_ref = std::max(rho_ref, v);
-  const double neg_limit = -o.negative_density_tolerance * rho_ref;
-
-  auto record = [&]() {
-    const double y0 = floor_position(fl, s.t), v0 = floor_velocity(fl, s.t);
-    r.times.push_back(s.t);
-    r.floor_y.push_back(y0);
-    for (double m : s.markers) r.markers.push_back(y0 + m);
-    double ke = 0.0;
-    for (std::size_t i = 0; i < s.rho.size(); ++i) ke += s.rho[i] * (s.u[i] + v0) * (s.u[i] + v0);
-    r.ke.push_back(0.5 * p.mass() * ke * p.cell());
-    r.mass.push_back(total_mass(s, p));
-    if (o.record_fields) {
-      r.rho.insert(r.rho.end(), s.rho.begin(), s.rho.end());
-      for (double v : s.u) r.u.push_back(v + v0);
-    }
-  };
-  record();
-  const auto start = std::chrono::steady_clock::now();
-  std::size_t next_jump = 0;
-  long long next_out = 1;
-  const double tiny = 1e-12 * std::max(o.output_interval, 1e-300);
-  r.status = Status::ok;
-  while (s.t < t_end - tiny) {
-    if (r.steps >= o.max_steps) {
-      r.status = Status::not_converged;
-      r.message = "step limit " + std::to_string(o.max_steps) + " reached at t = " + format_double(s.t) + " s";
-      break;
-    }
-    const double t_out = std::min(s0.t + static_cast<double>(next_out) * o.output_interval, t_end);
-    double target = t_out;
-    if (next_jump < jumps.size()) target = std::min(target, jumps[next_jump].first);
-    double dt = max_time_step(s, p, o.courant);
-    bool hit = false;
-    if (s.t + dt >= target - tiny) {
-      dt = target - s.t;
-      hit = true;
-    } else if (s.t + 2.0 * dt > target) {
-      dt = 0.5 * (target - s.t);  // two near-equal steps rather than one sliver
-    }
-    advance(s, p, dt);
-    ++r.steps;
-    if (hit) s.t = target;
-    // Non-finite or negative density (beyond the tolerance) stops the run, keeping the records.
-    for (std::size_t i = 0; i < s.rho.size(); ++i) {
-      r.min_density = std::min(r.min_density, s.rho[i]);
-      if (!std::isfinite(s.rho[i]) || !std::isfinite(s.u[i]) || s.rho[i] < neg_limit) {
-        r.status = Status::non_finite;
-        r.message = std::string(std::isfinite(s.rho[i]) && std::isfinite(s.u[i]) ? "negative density " : "non-finite field ") +
-                    "rho = " + format_double(s.rho[i]) + " /cm at t = " + format_double(s.t) + " s, xi = " +
-                    format_double(cell_centre(p, static_cast<long long>(i))) + " cm above the floor (cell " +
-                    std::to_string(i) + ")";
-        break;
-      }
-    }
-    if (r.status != Status::ok) break;
-    while (next_jump < jumps.size() && jumps[next_jump].first <= s.t + tiny) {
-      for (double& v : s.u) v -= jumps[next_jump].second;
-      ++next_jump;
-    }
-    if (s.t >= t_out - tiny) {
-      record();
-      ++next_out;
-    }
-  }
-  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (r.status == Status::ok) r.message = "completed " + std::to_string(r.steps) + " steps";
-  r.final_state = std::move(s);
-  return r;
 }
 
 }  // namespace tapdyn::bsr
