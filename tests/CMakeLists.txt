@@ -114,7 +114,7 @@ if(TAPDYN_WITH_MPI)
 endif()
 
 tapdyn_add_tests(usersys
-  SOURCES usersys/usersys_test.cpp
+  SOURCES usersys/usersys_test.cpp usersys/agreement_test.cpp
   LIBS tapdyn::usersys tapdyn::analysis tapdyn::maps tapdyn::flows GSL::gsl)
 target_compile_definitions(tapdyn_usersys_tests PRIVATE TAPDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TAPDYN_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")

@@ -46,10 +46,19 @@ int run_dem(SweepFlags& f, CLI::App& sub) {
   if (sub.get_option("--max-period")->count() > 0) c.period.max_period = f.config.orbit.max_period;
   if (sub.get_option("--period-tolerance")->count() > 0) c.period.tolerance = f.config.orbit.period_tolerance;
   app::validate(c);
-  cli::check_outputs(f.sys);
-  AtomicFile out(f.sys.output);
-  const auto summary = app::run_dem_sweep(c, Provenance{"sweep", cli::command_line(), {}, {}}, out);
+  // MPI (docs/scaling.md): as for map sweeps, workers compute and only rank 0 writes.
+  namespace dist = app::distributed;
+  const bool worker = dist::is_worker();
+  if (!worker) cli::check_outputs(f.sys);
+  c.dist.resume = f.config.dist.resume;
+  c.dist.checkpoint = dist::checkpoint_dir(f.sys.output);
+  AtomicFile out = worker ? AtomicFile(AtomicFile::Discard{}) : AtomicFile(f.sys.output);
+  const auto summary =
+      app::run_dem_sweep(c, Provenance{"sweep", dist::without_resume(cli::command_line()), {}, {}}, out);
+  if (worker) return cli::exit_ok;
   out.commit();
+  dist::remove_checkpoint(c.dist.checkpoint);
+  if (dist::last_stats().used) cli::inform("sweep", dist::last_stats().summary());
   std::string msg = std::to_string(summary.values) + " values: " + std::to_string(summary.ok) + " ok, " +
                     std::to_string(summary.failed) + " failed; " + std::to_string(summary.particle_steps) +
                     " particle-steps";

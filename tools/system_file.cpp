@@ -31,12 +31,18 @@ std::string load_system_file_for_cli(const std::string& path) {
   for (const auto& v : s.variables) {
     info.variables.push_back(v.name);
     info.default_ic.push_back(v.initial);
+    info.variable_units.push_back(v.units);
     info.ic_low.push_back(v.box_low);
     info.ic_high.push_back(v.box_high);
   }
   info.parameters = s.parameters;
   info.plot_variable = s.plot_variable;
   info.forced = s.forcing_period != nullptr;
+  if (info.forced) {
+    const std::vector<double> p0 = usersys::default_parameters(s);
+    info.forcing_period = s.forcing_period_text + " (time units; " + format_double(model->forcing_period(p0.data())) +
+                          " at the defaults)";
+  }
   info.origin = path;
   info.origin_hash = s.content_hash;
   if (const SystemInfo* other = SystemRegistry::instance().lookup(info.name))

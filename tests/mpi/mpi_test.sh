@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # MPI runs (docs/scaling.md): mpirun -np 1..4 (oversubscribed) writes the bytes of the plain
-# executable for a sweep and a scan; a rank killed mid-run makes the run exit non-zero naming
-# the lost chunk, and --resume completes it to the same bytes; a rank that throws ends the
-# run with exit 1 and one line naming the chunk; a checkpoint of another command is refused.
+# executable for a sweep and a scan, and -np 1..3 for a DEM column sweep (a tiny case); a
+# rank killed mid-run makes the run exit non-zero naming the lost chunk, and --resume
+# completes it to the same bytes (map and DEM sweeps); a rank that throws ends the run with
+# exit 1 and one line naming the chunk; a checkpoint of another command is refused; with a
+# window of 2 chunks rank 0 never holds more than 2 unwritten chunks, and the bytes are the same.
 # Usage: mpi_test.sh TAPDYN_EXE. Prints "SKIPPED:" (ctest skips) when mpirun is absent.
 set -euo pipefail
 exe=$(realpath "$1")
@@ -82,3 +84,51 @@ run_in other "$exe" ${sweep/--seed 1/--seed 2} -o out.dat --resume 2>"$work/othe
 [ "$rc" -eq 2 ] || { cat "$work/other.err"; fail "checkpoint of another command: exit $rc, expected 2"; }
 grep -q "different command" "$work/other.err" || fail "checkpoint of another command: message"
 echo "ok: a checkpoint of another command is refused"
+
+# The window (mpi_engine.hpp chunk_window): 3 ranks, chunks handed out at most 2 ahead of the
+# next one written; the summary reports the most chunks rank 0 held, which must be <= 2.
+run_in window env TAPDYN_MPI_WINDOW=2 mpirun --oversubscribe --allow-run-as-root -np 3 "$exe" $sweep -o out.dat \
+  2>"$work/window.err" || { cat "$work/window.err"; fail "window 2: exited non-zero"; }
+cmp "$work/plain/out.dat" "$work/window/out.dat" || fail "window 2: points file differs from the plain run"
+held=$(grep -o 'held <= [0-9]* unwritten chunks (window 2)' "$work/window.err" | grep -o '[0-9]*' | head -1)
+[ -n "$held" ] || { cat "$work/window.err"; fail "window 2: no 'held <= N unwritten chunks (window 2)' in the summary"; }
+[ "$held" -le 2 ] || fail "window 2: rank 0 held $held unwritten chunks"
+echo "ok: with a window of 2 chunks, rank 0 held at most $held unwritten chunks; same bytes"
+
+# The DEM column sweep (tapdyn sweep --system dem-column): a 3-sphere column, 7 amplitudes,
+# 6 taps each, one value per chunk; the case file's absolute path keeps the command line equal.
+cat >"$work/tiny.toml" <<'EOF'
+title = "tiny column for the MPI test"
+n_spheres = 3
+diameter = 0.2
+density = 2.5
+k1 = 1e7
+restitution = 0.9
+floor = "periodic"
+amplitude = 0.15
+tap_duration = 0.05
+tap_start = 0.1
+frequency = 10.0
+duration = 1.0
+output_interval = 5e-3
+EOF
+dem="sweep --system dem-column --case $work/tiny.toml --param amplitude=0.1:0.3:7 --taps 6 --transient 2 --threads 1"
+run_in dem_plain "$exe" $dem -o out.dat 2>"$work/dem_plain.err" || { cat "$work/dem_plain.err"; fail "dem sweep: plain run exited non-zero"; }
+[ "$(grep -vc '^#' "$work/dem_plain/out.dat")" -eq 42 ] || fail "dem sweep: expected 7 values x 6 taps = 42 rows"
+for k in 1 2 3; do
+  run_in "dem$k" mpi "$k" "$exe" $dem -o out.dat 2>"$work/dem$k.err" || { cat "$work/dem$k.err"; fail "dem sweep -np $k exited non-zero"; }
+  cmp "$work/dem_plain/out.dat" "$work/dem$k/out.dat" || fail "dem sweep -np $k differs from the plain run"
+  [ "$(grep -o '[0-9]* particle-steps' "$work/dem$k.err")" = "$(grep -o '[0-9]* particle-steps' "$work/dem_plain.err")" ] ||
+    { cat "$work/dem$k.err"; fail "dem sweep -np $k: particle-steps differ from the plain run's"; }
+done
+rc=0
+run_in dem_kill env TAPDYN_FAULT=kill:1:2 mpirun --oversubscribe --allow-run-as-root -np 2 "$exe" $dem -o out.dat \
+  2>"$work/dem_kill.err" || rc=$?
+[ "$rc" -ne 0 ] || fail "dem sweep, killed rank: the run exited 0"
+grep -q "on rank 1" "$work/dem_kill.err" || { cat "$work/dem_kill.err"; fail "dem sweep, killed rank: the lost chunk is not named"; }
+[ ! -e "$work/dem_kill/out.dat" ] || fail "dem sweep, killed rank: a partial out.dat was presented"
+run_in dem_kill mpi 3 "$exe" $dem -o out.dat --resume 2>"$work/dem_resume.err" ||
+  { cat "$work/dem_resume.err"; fail "dem sweep --resume exited non-zero"; }
+grep -Eq "\([1-9][0-9]* resumed\)" "$work/dem_resume.err" || { cat "$work/dem_resume.err"; fail "dem sweep --resume reused no chunk"; }
+cmp "$work/dem_plain/out.dat" "$work/dem_kill/out.dat" || fail "dem sweep --resume differs from the uninterrupted run"
+echo "ok: dem-column sweep byte-identical for the plain executable and -np 1, 2, 3; killed rank + --resume (3 ranks): same bytes"

@@ -3,6 +3,7 @@
 
 #include <omp.h>
 
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <type_traits>
@@ -143,7 +144,8 @@ DemSweepSummary run_dem_sweep(const DemSweepConfig& c, Provenance base, AtomicFi
   base.note("status codes: 0 ok, 5 overlap_exceeded (one row of zeros); period of the section vectors "
             "(com_y_start, com_v_start, rise, v_takeoff, phase_impact, v_impact) after the transient, 0: none");
   dem_section_notes(base);
-  out.write(table_header(base, dem_sweep_columns(c)));
+  const std::string header = table_header(base, dem_sweep_columns(c));
+  out.write(header);
 
   const long long size = c.param.count;
   const long long begin = c.shard.begin(size), end = c.shard.end(size);
@@ -151,9 +153,7 @@ DemSweepSummary run_dem_sweep(const DemSweepConfig& c, Provenance base, AtomicFi
   DemSweepSummary sum;
   if (!c.shard.whole()) out.start_digest();  // merge verifies the rows against the last line
   std::vector<DemColumnResult> results(static_cast<std::size_t>(end - begin));
-  detail::ordered_parallel<detail::MapRows>(
-      begin, end, nt,
-      [&](long long k, detail::Slot& sl) {
+  const auto compute = [&](long long k, detail::Slot& sl) {
         const double v = c.param.value(k);
         dem::DemCase kc = c.base;
         set_key(kc, c.param.name, v);
@@ -183,21 +183,79 @@ DemSweepSummary run_dem_sweep(const DemSweepConfig& c, Provenance base, AtomicFi
                                                        : "at " + c.param.name + " = " + format_double(v) + ": " + r.message);
         r.taps.clear();
         results[static_cast<std::size_t>(k - begin)] = std::move(r);
-      },
-      [&](const detail::Slot& sl) {
-        out.write(sl.rows);
-        sum.values += sl.tally.orbits;
-        sum.ok += sl.tally.ok;
-        sum.failed += sl.tally.orbits - sl.tally.ok;
-        if (sum.first_failure.empty()) sum.first_failure = sl.tally.first_failure;
-      });
-  out.finish_digest();
-  for (const auto& r : results) {
+  };
+  const auto write = [&](const std::string& rows, const detail::Tally& t) {
+    out.write(rows);
+    sum.values += t.orbits;
+    sum.ok += t.ok;
+    sum.failed += t.orbits - t.ok;
+    if (sum.first_failure.empty()) sum.first_failure = t.first_failure;
+  };
+  const auto count = [&](const DemColumnResult& r) {
     sum.steps += r.steps;
     sum.particle_steps += r.steps * r.n_spheres;
     sum.compute_seconds += r.wall_seconds;
     sum.periods.push_back(r.period);
+  };
+  if (!detail::use_distributed(c.dist)) {
+    detail::ordered_parallel<detail::MapRows>(begin, end, nt, compute,
+                                              [&](const detail::Slot& sl) { write(sl.rows, sl.tally); });
+    for (const auto& r : results) count(r);
+  } else {
+    // Over MPI ranks (or --resume): a chunk's payload is its rows and tally (as map sweeps)
+    // followed by each value's period, steps, spheres and wall time (the run summary).
+    detail::DistributedRun run;
+    run.begin = begin;
+    run.end = end;
+    run.threads = nt;
+    run.identity = header;
+    run.what = "sweep";
+    run.where = [&](long long k) {
+      return "at " + c.param.name + " = " + format_double(c.param.value(k)) + " (grid index " + std::to_string(k) + ")";
+    };
+    detail::run_distributed(
+        run, c.dist,
+        [&](long long a, long long b) {
+          detail::MapRows acc;
+          detail::ordered_parallel<detail::MapRows>(
+              a, b, nt,
+              [&](long long k, detail::Slot& sl) {
+                try {
+                  compute(k, sl);
+                } catch (const std::exception& e) {
+                  throw Error(run.where(k) + ": " + e.what());
+                }
+              },
+              [&](const detail::Slot& sl) {
+                acc.rows += sl.rows;
+                acc.tally.merge(sl.tally);
+              });
+          detail::PayloadWriter w;
+          w.put(detail::serialize(acc));
+          for (long long k = a; k < b; ++k) {
+            const DemColumnResult& r = results[static_cast<std::size_t>(k - begin)];
+            w.put(static_cast<std::int64_t>(r.period));
+            w.put(static_cast<std::int64_t>(r.steps));
+            w.put(static_cast<std::int64_t>(r.n_spheres));
+            w.put(std::bit_cast<std::int64_t>(r.wall_seconds));
+          }
+          return std::move(w.bytes);
+        },
+        [&](std::string_view payload) {
+          detail::PayloadReader rd{payload};
+          const detail::MapRows m = detail::deserialize(rd.get_string());
+          write(m.rows, m.tally);
+          for (long long k = 0; k < m.tally.orbits; ++k) {
+            DemColumnResult r;
+            r.period = static_cast<int>(rd.get_int());
+            r.steps = rd.get_int();
+            r.n_spheres = rd.get_int();
+            r.wall_seconds = std::bit_cast<double>(rd.get_int());
+            count(r);
+          }
+        });
   }
+  out.finish_digest();
   return sum;
 }
 

@@ -22,6 +22,7 @@
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <thread>
 #include <tuple>
@@ -210,7 +211,8 @@ void remove_checkpoint(const std::string& dir) {
 std::string Stats::summary() const {
   std::ostringstream s;
   s << ranks << (ranks == 1 ? " rank" : " ranks") << " x " << threads << (threads == 1 ? " thread" : " threads") << ", "
-    << chunks << " chunks of " << chunk_positions << " positions (" << resumed << " resumed), busy max/mean "
+    << chunks << " chunks of " << chunk_positions << " positions (" << resumed << " resumed), rank 0 held <= "
+    << max_held << " unwritten chunks (window " << window << "), busy max/mean "
     << fmt3(mean_busy > 0 ? max_busy / mean_busy : 1.0) << " (" << fmt3(max_busy) << " s / " << fmt3(mean_busy)
     << " s), wall " << fmt3(wall) << " s";
   return s.str();
@@ -263,6 +265,14 @@ bool use_distributed(const distributed::Options& o) { return g_size > 1 || o.res
 
 long long chunk_positions(long long n, int threads) { return std::max<long long>(std::max(1, threads), n / 512); }
 
+long long chunk_window(int ranks) {
+  if (const char* w = std::getenv("TAPDYN_MPI_WINDOW"); w != nullptr && *w != '\0') {
+    const long long v = std::atoll(w);
+    if (v >= 1) return v;  // test hook (docs/scaling.md); invalid values fall back to the default
+  }
+  return std::max<long long>(64, 4LL * ranks);
+}
+
 namespace {
 
 /// The checkpoint of finished chunks: DIR/manifest (a header line with the fingerprint of
@@ -271,9 +281,11 @@ class Checkpoint {
  public:
   Checkpoint(std::string dir, std::string header) : dir_(std::move(dir)), header_(std::move(header)) {}
   bool enabled() const { return !dir_.empty(); }
-  /// Starts a fresh checkpoint (refuses to overwrite one unless resuming) or loads one.
-  std::map<long long, std::string> open(bool resume, long long n_chunks) {
-    std::map<long long, std::string> loaded;
+  /// Starts a fresh checkpoint (refuses to overwrite one unless resuming) or opens one: returns
+  /// the indices of its chunks that pass verification (their payloads stay on disk until
+  /// load(), so a resumed run does not hold the finished part of the output in memory).
+  std::set<long long> open(bool resume, long long n_chunks) {
+    std::set<long long> loaded;
     if (!enabled()) {
       if (resume) throw InvalidArgument("--resume needs an output file (its checkpoint is OUTPUT.chunks); got stdout");
       return loaded;
@@ -300,15 +312,13 @@ class Checkpoint {
           ++bad;
           continue;
         }
-        std::ifstream f(fs::path(dir_) / ("chunk-" + std::to_string(i)), std::ios::binary);
-        std::ostringstream ss;
-        ss << f.rdbuf();
-        std::string payload = ss.str();
-        if (!f || static_cast<long long>(payload.size()) != bytes || hex(fnv1a(payload)) != sum) {
+        std::string payload;
+        if (!read_verified(i, bytes, sum, payload)) {
           ++bad;  // recomputed
           continue;
         }
-        loaded[i] = std::move(payload);
+        loaded.insert(i);
+        sums_[i] = {bytes, sum};
       }
       if (bad > 0)
         std::cerr << "tapdyn: resume: " << bad << " checkpointed chunk(s) failed verification; recomputing them\n";
@@ -321,6 +331,14 @@ class Checkpoint {
     if (!manifest_) throw IoError("cannot write checkpoint manifest in '" + dir_ + "'");
     manifest_.flush();
     return loaded;
+  }
+  /// The payload of resumed chunk i, read again and verified against the manifest.
+  std::string load(long long i) const {
+    const auto it = sums_.find(i);
+    std::string payload;
+    if (it == sums_.end() || !read_verified(i, it->second.first, it->second.second, payload))
+      throw IoError("checkpoint chunk " + std::to_string(i) + " in '" + dir_ + "' changed during the run");
+    return payload;
   }
   void save(long long i, std::string_view payload) {
     if (!enabled()) return;
@@ -338,8 +356,16 @@ class Checkpoint {
   }
 
  private:
+  bool read_verified(long long i, long long bytes, const std::string& sum, std::string& payload) const {
+    std::ifstream f(std::filesystem::path(dir_) / ("chunk-" + std::to_string(i)), std::ios::binary);
+    std::ostringstream ss;
+    ss << f.rdbuf();
+    payload = ss.str();
+    return f && static_cast<long long>(payload.size()) == bytes && hex(fnv1a(payload)) == sum;
+  }
   std::string dir_, header_;
   std::ofstream manifest_;
+  std::map<long long, std::pair<long long, std::string>> sums_;  ///< resumed chunks: bytes and checksum
 };
 
 struct Failure {
@@ -407,10 +433,15 @@ void manage(const DistributedRun& run, const distributed::Options& o, const Chun
   Checkpoint cp(o.checkpoint, "tapdyn-checkpoint 1 " + run.what + " fingerprint " + hex(fnv1a(run.identity)) +
                                   " positions " + std::to_string(run.begin) + ".." + std::to_string(run.end) +
                                   " chunk " + std::to_string(cs));
-  std::map<long long, std::string> ready = cp.open(o.resume, n_chunks);
-  const long long resumed = static_cast<long long>(ready.size());
+  const std::set<long long> on_disk = cp.open(o.resume, n_chunks);
+  const long long resumed = static_cast<long long>(on_disk.size());
   std::vector<char> taken(static_cast<std::size_t>(n_chunks), 0);
-  for (const auto& [i, p] : ready) taken[static_cast<std::size_t>(i)] = 1;
+  for (const long long i : on_disk) taken[static_cast<std::size_t>(i)] = 1;
+  // Finished chunks not yet written (computed ones in memory; resumed ones stay on disk).
+  std::map<long long, std::string> ready;
+  const long long window = chunk_window(g_size);
+  std::size_t max_held = 0;
+  std::atomic<long long> emitted{0};  // chunks written (the manager writes it, take() reads it)
 
   std::mutex mu;  // guards next, taken, failure, local results, local_chunk
   long long next = 0;
@@ -420,10 +451,14 @@ void manage(const DistributedRun& run, const distributed::Options& o, const Chun
   bool local_finished = false;
   double local_busy = 0;
   std::vector<std::tuple<long long, int, double>> local_trace;
+  // The next chunk to compute: -1 when there is none left (or the run failed), -2 when it is
+  // `window` or more chunks ahead of the next one to write (ask again after a write): rank 0
+  // never holds more than `window` finished chunks in memory, whatever the imbalance.
   auto take = [&]() -> long long {  // caller holds mu
     if (failure.chunk != LLONG_MAX) return -1;
     while (next < n_chunks && taken[static_cast<std::size_t>(next)]) ++next;
     if (next >= n_chunks) return -1;
+    if (next >= emitted.load() + window) return -2;
     taken[static_cast<std::size_t>(next)] = 1;
     return next++;
   };
@@ -444,10 +479,19 @@ void manage(const DistributedRun& run, const distributed::Options& o, const Chun
         std::lock_guard<std::mutex> lk(mu);
         i = take();
         local_chunk = i;
-        if (i < 0) {
+        if (i == -1) {
           local_finished = true;
           return;
         }
+      }
+      if (i == -2) {  // the window is full: wait for the manager to write
+        if (g_signal != 0) {
+          std::lock_guard<std::mutex> lk(mu);
+          local_finished = true;
+          return;
+        }
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
+        continue;
       }
       const long long a = run.begin + i * cs, b = std::min(run.end, a + cs);
       const double t0 = now_s();
@@ -472,12 +516,13 @@ void manage(const DistributedRun& run, const distributed::Options& o, const Chun
   // TAPDYN_MPI_TRACE=FILE: one line "chunk rank seconds" per computed chunk (docs/scaling.md's cost distribution).
   std::vector<std::tuple<long long, int, double>> trace;
   int n_stopped = 1;  // rank 0 itself
-  long long emitted = 0;
   std::string interrupted;
+  std::vector<int> waiting;  // worker ranks that asked for work while the window was full
 
   auto store = [&](long long i, std::string p) {
     cp.save(i, p);
     ready.emplace(i, std::move(p));
+    max_held = std::max(max_held, ready.size());
   };
   auto emit_ready = [&] {
     bool ok;
@@ -486,11 +531,16 @@ void manage(const DistributedRun& run, const distributed::Options& o, const Chun
       ok = failure.chunk == LLONG_MAX;
     }
     while (ok) {
-      auto it = ready.find(emitted);
-      if (it == ready.end()) break;
-      emit(it->second);
-      ready.erase(it);
-      ++emitted;
+      const long long e = emitted.load();
+      if (auto it = ready.find(e); it != ready.end()) {
+        emit(it->second);
+        ready.erase(it);
+      } else if (on_disk.count(e) != 0) {
+        emit(cp.load(e));
+      } else {
+        break;
+      }
+      emitted.store(e + 1);
     }
   };
 
@@ -528,27 +578,35 @@ void manage(const DistributedRun& run, const distributed::Options& o, const Chun
           ++n_stopped;
           wants_work = false;
         }
-        if (wants_work && !stopped[ur]) {
-          long long i;
-          bool failed;
-          {
-            std::lock_guard<std::mutex> lk(mu);
-            i = take();
-            failed = failure.chunk != LLONG_MAX;
-          }
-          if (i >= 0) {
-            const std::int64_t a = run.begin + i * cs;
-            const std::int64_t v[3] = {i, a, std::min<std::int64_t>(run.end, a + cs)};
-            send_ints(v, 3, r, tag_work);
-            in_flight[ur] = i;
-          } else {
-            const std::int64_t v = failed ? 1 : 0;
-            send_ints(&v, 1, r, tag_stop);
-            stopped[ur] = 1;
-            ++n_stopped;
-          }
+        if (wants_work && !stopped[ur]) waiting.push_back(r);
+      }
+      emit_ready();  // frees window space for the ranks waiting for work
+      // Hand out work to the ranks that asked for it (or tell them to stop).
+      std::vector<int> still;
+      for (const int r : waiting) {
+        const auto ur = static_cast<std::size_t>(r);
+        long long i;
+        bool failed;
+        {
+          std::lock_guard<std::mutex> lk(mu);
+          i = take();
+          failed = failure.chunk != LLONG_MAX;
+        }
+        if (i >= 0) {
+          const std::int64_t a = run.begin + i * cs;
+          const std::int64_t v[3] = {i, a, std::min<std::int64_t>(run.end, a + cs)};
+          send_ints(v, 3, r, tag_work);
+          in_flight[ur] = i;
+        } else if (i == -2) {
+          still.push_back(r);
+        } else {
+          const std::int64_t v = failed ? 1 : 0;
+          send_ints(&v, 1, r, tag_stop);
+          stopped[ur] = 1;
+          ++n_stopped;
         }
       }
+      waiting.swap(still);
 #endif
       std::deque<std::pair<long long, std::string>> mine;
       bool local_over;
@@ -625,6 +683,8 @@ void manage(const DistributedRun& run, const distributed::Options& o, const Chun
   s.chunks = n_chunks;
   s.chunk_positions = cs;
   s.resumed = resumed;
+  s.window = window;
+  s.max_held = static_cast<long long>(max_held);
   s.wall = now_s() - wall0;
   double sum = 0;
   for (const double b : busy) {

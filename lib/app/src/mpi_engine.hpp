@@ -38,6 +38,12 @@ bool use_distributed(const distributed::Options& o);
 /// checkpoint can be resumed with any number of ranks (and the same threads per rank).
 long long chunk_positions(long long n, int threads);
 
+/// How far ahead of the next chunk to write the manager hands out work: max(64, 4 × ranks)
+/// chunks (or TAPDYN_MPI_WINDOW, a test hook). Rank 0 therefore holds at most that many
+/// finished, unwritten chunks in memory (about window/512 of the output, as chunks are n/512
+/// positions), however uneven the costs; a rank asking for work beyond it waits for a write.
+long long chunk_window(int ranks);
+
 /// Runs the distributed engine. On rank 0 emit is called for every chunk in order and the
 /// function returns when all are written; a failing position (exception) stops the run and
 /// is rethrown on rank 0 as Error naming the chunk, the position and the message. Workers

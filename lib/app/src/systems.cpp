@@ -41,7 +41,8 @@ std::string system_description(const SystemInfo& e) {
   std::ostringstream out;
   out << e.name << (e.kind == SystemKind::map ? "" : " (" + std::string(to_string(e.kind)) + ")") << ": "
       << e.description << "\n  source: " << e.source << "\n  variables:";
-  for (const auto& v : e.variables) out << " " << v;
+  for (std::size_t i = 0; i < e.variables.size(); ++i)
+    out << " " << e.variables[i] << (i < e.variable_units.size() ? " [" + e.variable_units[i] + "]" : "");
   out << "\n  default initial condition:";
   for (double v : e.default_ic) out << " " << format_double(v);
   if (e.parameters.empty()) {
@@ -55,7 +56,7 @@ std::string system_description(const SystemInfo& e) {
     print_params(out, e.physical);
   }
   if (e.kind == SystemKind::map && e.constant_det) out << "  det J is constant: the exponents sum to ln|det J|\n";
-  if (e.forced) out << "  periodically forced: period 2 pi/omega; --strobe PHASE samples it once per period\n";
+  if (e.forced) out << "  periodically forced: period " << e.forcing_period << "; --strobe PHASE samples it once per period\n";
   if (!e.divergence.empty()) out << "  div f = " << e.divergence << " (constant): the full Lyapunov spectrum sums to it\n";
   if (e.origin != "built-in")
     out << "  defined in: " << e.origin << (e.origin_hash.empty() ? "" : " (FNV-1a-64 " + e.origin_hash + ")") << "\n";

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "tapdyn/usersys/equation_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -9,6 +10,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <tuple>
 #include <toml++/toml.h>
 
 #include "tapdyn/core/error.hpp"
@@ -24,11 +26,9 @@ namespace {
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 
+/// "FILE:LINE:COLUMN: " (a message about a whole line or file points at its first column).
 std::string at(std::string_view file, SourcePos p) {
-  std::string s(file);
-  if (p.line > 0) s += ":" + std::to_string(p.line);
-  if (p.column > 0) s += ":" + std::to_string(p.column);
-  return s + ": ";
+  return std::string(file) + ":" + std::to_string(std::max(1, p.line)) + ":" + std::to_string(std::max(1, p.column)) + ": ";
 }
 
 
@@ -104,7 +104,9 @@ std::optional<EquationLine> parse_equation(std::string_view line, int lineno, in
 struct Draft {
   SystemSpec spec;
   std::vector<EquationLine> lines;  ///< equations and aux, in file order
-  std::vector<SourcePos> param_pos;
+  std::vector<SourcePos> param_pos;    ///< where each parameter's default value is
+  /// .ode `# tapdyn: units NAME = UNITS` comments: name, units, position of the name.
+  std::vector<std::tuple<std::string, std::string, SourcePos>> units;
   bool variables_from_equations = false;  ///< .ode: variables are declared by their equations
   std::map<std::string, std::pair<double, SourcePos>> inits;  ///< .ode init values
   std::vector<std::pair<std::string, std::string>> derived_periods;  // unused
@@ -199,6 +201,7 @@ void finish(Draft& d) {
       VariableSpec v;
       v.name = l.name;
       v.pos = l.pos;
+      v.units = "unspecified";  // unless a "# tapdyn: units" comment gives them
       s.variables.push_back(v);
     }
     for (auto& v : s.variables) {
@@ -213,6 +216,20 @@ void finish(Draft& d) {
     }
   }
   if (s.variables.empty()) throw InvalidArgument(at(file, {}) + "no state variables (no equations x' = ... or dx/dt = ...)");
+  for (const auto& [n, u, p] : d.units) {
+    bool found = false;
+    for (auto& q : s.parameters)
+      if (q.name == n) {
+        found = true;
+        q.units = u;
+      }
+    for (auto& v : s.variables)
+      if (v.name == n) {
+        found = true;
+        v.units = u;
+      }
+    if (!found) throw InvalidArgument(at(file, p) + "units for '" + n + "', which is neither a parameter nor a variable");
+  }
   for (const auto& v : s.variables) claim(v.name, v.pos, "variable");
   for (std::size_t i = 0; i < s.parameters.size(); ++i) claim(s.parameters[i].name, d.param_pos[i], "parameter");
   SymbolTable symbols;
@@ -401,6 +418,8 @@ Draft read_toml(std::string_view text, std::string_view file) {
   if (const toml::node* fp = top.get("forcing_period")) {
     if (s.kind == SystemKind::map) throw InvalidArgument(at(file, pos_of(*fp)) + "forcing_period is for flows only");
     s.forcing_period = toml_expression(*fp, file, "forcing_period");
+    if (auto str = fp->value<std::string>()) s.forcing_period_text = *str;
+    else if (auto num = fp->value<double>()) s.forcing_period_text = format_double(*num);
   }
   // Variables.
   const toml::array* vars = top["variable"].as_array();
@@ -413,6 +432,7 @@ Draft read_toml(std::string_view text, std::string_view file) {
     VariableSpec v;
     v.pos = pos_of(vn);
     v.name = required_string(*vt, "name", file, v.pos);
+    v.pos = pos_of(*vt->get("name"));  // messages about the variable point at its name
     if (const toml::node* n = vt->get("initial")) v.initial = toml_number(*n, file, "initial");
     v.units = (*vt)["units"].value_or(std::string("1"));
     if (const toml::node* n = vt->get("period")) v.period = toml_expression(*n, file, "period");
@@ -442,6 +462,7 @@ Draft read_toml(std::string_view text, std::string_view file) {
       const toml::node* dv = pt->get("default");
       if (dv == nullptr) throw InvalidArgument(at(file, ppos) + "parameter " + p.name + ": missing key 'default'");
       p.default_value = toml_number(*dv, file, "default");
+      SourcePos default_pos = pos_of(*dv);
       if (const toml::node* iv = pt->get("interval")) {
         auto str = iv->value<std::string>();
         if (!str) throw InvalidArgument(at(file, pos_of(*iv)) + "interval: expected a string such as \"(0, 1]\"");
@@ -450,7 +471,7 @@ Draft read_toml(std::string_view text, std::string_view file) {
       p.units = (*pt)["units"].value_or(std::string("1"));
       p.help = (*pt)["help"].value_or(std::string{});
       s.parameters.push_back(std::move(p));
-      d.param_pos.push_back(ppos);
+      d.param_pos.push_back(default_pos);
     }
   }
   if (const toml::node* pv = top.get("plot_variable")) {
@@ -581,7 +602,27 @@ Draft read_ode(std::string_view text, std::string_view file) {
     std::string_view raw = rest.substr(0, nl);
     rest = nl == std::string_view::npos ? std::string_view{} : rest.substr(nl + 1);
     std::string_view line = raw;
-    if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+    if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) {
+      // tapdyn's extension, a comment to XPPAUT: "# tapdyn: units NAME = UNITS" (docs/user-systems.md).
+      std::string_view c = trim(line.substr(hash + 1));
+      if (c.starts_with("tapdyn:")) {
+        const std::string_view what = trim(c.substr(7));
+        const int ccol = static_cast<int>(c.data() - raw.data()) + 1;
+        const std::size_t eq = what.find('=');
+        std::string_view n = eq == std::string_view::npos ? std::string_view{} : trim(what.substr(0, eq));
+        if (!n.starts_with("units") || eq == std::string_view::npos)
+          throw InvalidArgument(at(file, {lineno, ccol}) + "'# tapdyn: " + std::string(what) +
+                                "': expected '# tapdyn: units NAME = UNITS'");
+        n = trim(n.substr(5));
+        const std::string_view u = trim(what.substr(eq + 1));
+        const int ncol = static_cast<int>(n.data() - raw.data()) + 1;
+        if (!is_identifier(n) || u.empty())
+          throw InvalidArgument(at(file, {lineno, ncol}) + "'# tapdyn: " + std::string(what) +
+                                "': expected '# tapdyn: units NAME = UNITS' with a parameter or variable name");
+        d.units.emplace_back(std::string(n), std::string(u), SourcePos{lineno, ncol});
+      }
+      line = line.substr(0, hash);
+    }
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     std::size_t lead = 0;
     while (lead < line.size() && (line[lead] == ' ' || line[lead] == '\t')) ++lead;

@@ -2,11 +2,13 @@
 #pragma once
 /// The DEM column stepped tap to tap as a system for sweeps: for each value of a case key, a run of
 /// periodic taps, its section events per tap (lib/dem/sections.hpp) and the period of the tap
-/// sequence. Parallel over values (OpenMP), byte-identical for any thread count, shardable.
+/// sequence. Parallel over values (OpenMP) and over MPI ranks (mpirun), byte-identical for any
+/// thread and rank count, shardable, resumable (--resume).
 #include <string>
 #include <vector>
 
 #include "tapdyn/analysis/sequence_period.hpp"
+#include "tapdyn/app/distributed.hpp"
 #include "tapdyn/core/spec.hpp"
 #include "tapdyn/core/table.hpp"
 #include "tapdyn/dem/case.hpp"
@@ -22,6 +24,7 @@ struct DemSweepConfig {
   analysis::SequencePeriodOptions period; ///< period detection on the section vectors of the taps after the transient
   Shard shard;                            ///< contiguous slice of the grid
   int threads = 0;                        ///< OpenMP threads (0: the runtime's default)
+  distributed::Options dist;              ///< MPI ranks' checkpoint and --resume (docs/scaling.md)
 };
 /// Throws InvalidArgument naming the key or field: unknown key, a key that is not a real number
 /// (n_spheres, floor, title, write_*), a floor other than periodic, taps < 1, transient outside

@@ -42,9 +42,12 @@ struct Stats {
   bool used = false;
   int ranks = 1, threads = 1;
   long long chunks = 0, chunk_positions = 0, resumed = 0;
+  long long window = 0;    ///< chunks handed out at most this far ahead of the next one written
+  long long max_held = 0;  ///< most finished, unwritten chunks rank 0 held in memory (<= window)
   double max_busy = 0, mean_busy = 0, wall = 0;
-  /// One line for the run summary on stderr, e.g. "2 ranks x 1 threads, 650 chunks of 2
-  /// positions (0 resumed), busy max/mean 1.02 (12.1 s / 11.9 s), wall 12.3 s".
+  /// One line for the run summary on stderr, e.g. "2 ranks x 1 thread, 650 chunks of 2
+  /// positions (0 resumed), rank 0 held <= 3 unwritten chunks (window 64), busy max/mean 1.02
+  /// (12.1 s / 11.9 s), wall 12.3 s".
   std::string summary() const;
 };
 const Stats& last_stats();

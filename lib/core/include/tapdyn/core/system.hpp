@@ -83,10 +83,12 @@ struct SystemInfo {
   /// them converts all of them (defaults for the rest).
   std::vector<ParameterInfo> physical{};
   std::vector<double> default_ic{};       ///< initial condition used when none is given
+  std::vector<std::string> variable_units{};  ///< units per variable (run-time systems; empty: not given)
   std::vector<double> ic_low{}, ic_high{};  ///< box for random initial conditions (maps)
   bool constant_det = false;              ///< maps: det J is constant, λ1 + … + λd = ln|det J|
   int plot_variable = 0;                  ///< maps: index of the variable drawn in orbit diagrams
-  bool forced = false;                    ///< flows: periodically forced (period 2π/ω)
+  bool forced = false;                    ///< flows: periodically forced (period forcing_period)
+  std::string forcing_period = "2 pi/omega";  ///< flows, if forced: the period in words (run-time systems: the file's)
   std::string divergence{};               ///< flows: div f if constant ("" otherwise)
   std::string origin = "built-in";        ///< "built-in", or the file a run-time system came from
   std::string origin_hash = "";           ///< run-time systems: hash of the file's bytes (FNV-1a-64, hex)

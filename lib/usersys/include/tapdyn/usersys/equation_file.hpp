@@ -43,6 +43,7 @@ struct SystemSpec {
   std::vector<NodePtr> aux;            ///< their expressions (may use earlier aux)
   std::vector<NodePtr> equations;      ///< per variable: the image (map) or derivative (flow)
   NodePtr forcing_period;              ///< flows: period of the forcing in t (null if autonomous)
+  std::string forcing_period_text;     ///< as written in the file (`systems` shows it)
   int plot_variable = 0;               ///< variable drawn in orbit diagrams
   std::vector<std::string> notes;      ///< what was read but ignored (e.g. XPPAUT @ options)
   std::string content_hash;            ///< hex FNV-1a-64 hash of the file's bytes
