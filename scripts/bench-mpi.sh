@@ -6,8 +6,11 @@
 # (default 3). Prints min and median wall times, the speed-up 1 -> 2 ranks, the imbalance line
 # of each MPI run, the load average before and after, and checks every output against the
 # plain run byte for byte.
+# Then the same for a 20-amplitude DEM column sweep (data/cases/fig5.toml, BENCH_TAPS taps,
+# default 50) as plain, -np 1 and -np 2. Last, one ready-to-paste table row per sweep for
+# docs/performance.md and docs/scaling.md.
 # Knobs: TAPDYN (executable; default build/ci/tools/tapdyn), BENCH_REPEAT, BENCH_COUNT (grid
-# values, default 1300 as in the demo).
+# values, default 1300 as in the demo), BENCH_TAPS, BENCH_DEM=0 (skip the DEM sweep).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 exe=$(realpath "${TAPDYN:-$here/build/ci/tools/tapdyn}")
@@ -15,6 +18,8 @@ repeat=${BENCH_REPEAT:-3}
 count=${BENCH_COUNT:-1300}
 command -v mpirun >/dev/null || { echo "bench-mpi: mpirun not found (scripts/setup-deps.sh)" >&2; exit 2; }
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_btl=self,vader
+taps=${BENCH_TAPS:-50}
+case_file="$here/data/cases/fig5.toml"
 args="sweep --system com-map --param gamma=0:65:$count --ic 1,0.5 --random-ics 3 --seed 1 --transient 5000 --record 100 --lyapunov --lyapunov-iterations 5000 --threads 1 -o out.dat"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -48,4 +53,28 @@ done
 echo "bench-mpi: speed-up plain -> 2 ranks (median): $(echo "scale=3; $med_plain / $med_np2" | bc)  (min: $(echo "scale=3; $min_plain / $min_np2" | bc))"
 echo "bench-mpi: speed-up 1 -> 2 ranks (median): $(echo "scale=3; $med_np1 / $med_np2" | bc)  (min: $(echo "scale=3; $min_np1 / $min_np2" | bc))"
 echo "bench-mpi: all outputs byte-identical to the plain run"
+row_com="| com-map demo sweep ($count values) | $min_plain | $min_np1 | $min_np2 | $(echo "scale=2; $min_np1 / $min_np2" | bc) | $(echo "scale=2; $min_plain / $min_np2" | bc) | $(cut -d' ' -f1 /proc/loadavg) |"
+
+if [ "${BENCH_DEM:-1}" != 0 ]; then
+  args="sweep --system dem-column --case $case_file --param amplitude=0.1:0.6:20 --taps $taps --transient $((taps / 4)) --threads 1 -o out.dat"
+  echo "bench-mpi: $exe $args"
+  for n in plain np1 np2; do times[$n]=""; done
+  for ((i = 0; i < repeat; ++i)); do
+    one plain "$exe"
+    one np1 mpirun --bind-to core -np 1 "$exe"
+    one np2 mpirun --bind-to core -np 2 "$exe"
+  done
+  for n in plain np1 np2; do
+    read -r mn md <<<"$(stat "${times[$n]}")"
+    printf "bench-mpi: dem %-5s min %s s  median %s s   %s\n" "$n" "$mn" "$md" "$(grep -o '[0-9]* ranks\? x.*' "$work/$n.err" | head -1)"
+    eval "min_$n=$mn; med_$n=$md"
+  done
+  echo "bench-mpi: dem speed-up 1 -> 2 ranks (median): $(echo "scale=3; $med_np1 / $med_np2" | bc)  (min: $(echo "scale=3; $min_np1 / $min_np2" | bc))"
+  row_dem="| DEM fig5 sweep (20 amplitudes, $taps taps) | $min_plain | $min_np1 | $min_np2 | $(echo "scale=2; $min_np1 / $min_np2" | bc) | $(echo "scale=2; $min_plain / $min_np2" | bc) | $(cut -d' ' -f1 /proc/loadavg) |"
+fi
 echo "bench-mpi: load after: $(cut -d' ' -f1-3 /proc/loadavg)"
+echo "bench-mpi: table rows (min of $repeat interleaved runs, s; $(date -u '+%F %H:%M UTC'), $(nproc) CPUs):"
+echo "| sweep | plain | -np 1 | -np 2 x 1 thread | speed-up 1 -> 2 ranks | plain / -np 2 | load after |"
+echo "| --- | --- | --- | --- | --- | --- | --- |"
+echo "$row_com"
+[ -z "${row_dem:-}" ] || echo "$row_dem"

@@ -144,7 +144,12 @@ TEST_CASE("systems --system-file and systems file:FILE describe the file's syste
     const auto r = run_tapdyn("systems " + how);
     REQUIRE(r.status == 0);
     CHECK(r.out.find("henon-file") != std::string::npos);
-    CHECK(r.out.find("variables: x y") != std::string::npos);
+    CHECK(r.out.find("variables: x [1] y [1]") != std::string::npos);  // units of each variable
     CHECK(r.out.find(henon_file) != std::string::npos);
   }
+  // A forced user flow: the file's forcing period and its value, not the built-ins' "2 pi/omega".
+  const auto d = run_tapdyn("systems --system-file '" + std::string(TAPDYN_SOURCE_DIR) + "/data/systems/duffing.toml'");
+  REQUIRE(d.status == 0);
+  CHECK(d.out.find("periodically forced: period 2*pi/omega (time units; 5.235987755982989 at the defaults)") !=
+        std::string::npos);
 }

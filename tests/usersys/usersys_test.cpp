@@ -306,11 +306,11 @@ TEST_CASE("equation-file errors are one line with file, line and column", "[unit
   CHECK(parse_message("name = \"t\"\nkind = \"map\"\nequations = '''\nx' = q*x\n'''\n[[variable]]\nname = \"x\"\n") ==
         "test.toml:4:6: unknown symbol 'q'; known: x, pi");
   CHECK(parse_message("name = \"t\"\nkind = \"map\"\nequations = '''\nx' = y\n'''\n[[variable]]\nname = \"x\"\n[[variable]]\nname = \"y\"\n") ==
-        "test.toml:8:1: variable 'y' is used but not defined: no equation y' = ...");
+        "test.toml:9:8: variable 'y' is used but not defined: no equation y' = ...");
   CHECK(parse_message("name = \"t\"\nkind = \"map\"\nequations = '''\nx' = x/c\n'''\n[[variable]]\nname = \"x\"\n[[parameter]]\nname = \"c\"\ndefault = 0\n") ==
         "test.toml:4:7: division by c, which is zero at these parameters (c = 0)");
   CHECK(parse_message("name = \"t\"\nkind = \"map\"\nequations = '''\nx' = a*x\n'''\n[[variable]]\nname = \"x\"\n[[parameter]]\nname = \"a\"\ndefault = 2\ninterval = \"(0, 1]\"\n") ==
-        "test.toml:8:1: parameter a default 2 is outside its interval (0, 1]");
+        "test.toml:10:11: parameter a default 2 is outside its interval (0, 1]");
   CHECK(parse_message("name = \"t\"\nkind = \"flow\"\nequations = '''\ndx/dt = sin(x, 2)\n'''\n[[variable]]\nname = \"x\"\n") ==
         "test.toml:4:9: sin takes 1 argument, given 2");
   CHECK(parse_message("name = \"t\"\nkind = \"map\"\nequations = '''\nx' = x\n'''\nbogus = 1\n[[variable]]\nname = \"x\"\n")
@@ -417,6 +417,21 @@ init y
   CHECK(parse_message("x'=x+q\n", "ode") == "test.ode:1:6: unknown symbol 'q'; known: x, t, pi");
   CHECK(parse_message("p a=b\nx'=a*x\n", "ode").starts_with("test.ode:1:3: 'a=b': expected a number"));
   CHECK(parse_message("x'=x*(1\n", "ode") == "test.ode:1:8: expected ')', found end of line");
+}
+
+TEST_CASE("XPPAUT .ode files: units in '# tapdyn: units NAME = UNITS' comments", "[unit]") {
+  const SystemSpec s = parse_system_text("par a=2, b=1\n# tapdyn: units a = 1/s\n#tapdyn: units x = cm\nx'=-a*x+b\n",
+                                         "u.ode", "ode");
+  CHECK(s.parameters[0].units == "1/s");
+  CHECK(s.parameters[1].units == "unspecified");
+  CHECK(s.variables[0].units == "cm");
+  // Errors name line and column: an unknown name at the name, a malformed comment at "tapdyn:".
+  CHECK(parse_message("par a=2\n# tapdyn: units q = cm\nx'=-a*x\n", "ode") ==
+        "test.ode:2:16: units for 'q', which is neither a parameter nor a variable");
+  CHECK(parse_message("par a=2\n  # tapdyn: colour a = red\nx'=-a*x\n", "ode")
+            .starts_with("test.ode:2:5: '# tapdyn: colour a = red': expected '# tapdyn: units NAME = UNITS'"));
+  // Ordinary comments stay comments.
+  CHECK_NOTHROW(parse_system_text("par a=2\n# units are seconds\nx'=-a*x\n", "u.ode", "ode"));
 }
 
 TEST_CASE("XPPAUT's own example files", "[unit]") {

@@ -11,6 +11,7 @@
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/version.hpp"
 #include "tapdyn/maps/henon.hpp"
+#include "tapdyn/usersys/equation_file.hpp"
 
 int main() {
   const tapdyn::maps::HenonMap henon;  // a = 1.4, b = 0.3
@@ -28,5 +29,12 @@ int main() {
   } catch (const tapdyn::InvalidArgument& e) {
     std::printf("refused as it should: %s\n", e.what());
   }
+  // tapdyn::usersys (GiNaC behind it) is in the package too: read and check an equation file.
+  const auto spec = tapdyn::usersys::parse_system_text(
+      "name = \"halving\"\nkind = \"map\"\nequations = '''\nx' = a*x\n'''\n[[variable]]\nname = \"x\"\n"
+      "[[parameter]]\nname = \"a\"\ndefault = 0.5\n",
+      "halving.toml", "toml");
+  std::printf("usersys: %s, %zu variable, %zu parameter\n", spec.name.c_str(), spec.variables.size(), spec.parameters.size());
+  if (spec.variables.size() != 1 || spec.parameters.size() != 1) return 1;
   return std::string_view(tapdyn::version) == TAPDYN_PACKAGE_VERSION ? 0 : 1;
 }
