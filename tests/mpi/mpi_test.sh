@@ -41,14 +41,19 @@ for k in 1 2 3 4; do
 done
 echo "ok: sweep and scan2d byte-identical for the plain executable and -np 1, 2, 3, 4"
 
-# A rank killed at its 3rd chunk (SIGKILL, the test hook of mpi_engine.cpp).
-rc=0
-run_in kill env TAPDYN_FAULT=kill:1:3 mpirun --oversubscribe --allow-run-as-root -np 2 "$exe" $sweep -o out.dat \
-  2>"$work/kill.err" || rc=$?
-[ "$rc" -ne 0 ] || fail "killed rank: the run exited 0"
-grep -q "on rank 1" "$work/kill.err" || { cat "$work/kill.err"; fail "killed rank: the lost chunk of rank 1 is not named"; }
-[ ! -e "$work/kill/out.dat" ] || fail "killed rank: a partial out.dat was presented"
-[ -f "$work/kill/out.dat.chunks/manifest" ] || fail "killed rank: no checkpoint manifest"
+# killed DIR K ARGS...: 2 ranks, rank 1 killed (SIGKILL, the test hook of mpi_engine.cpp) at its
+# K-th chunk; the run must exit non-zero, name rank 1's lost chunk, leave no output but a checkpoint.
+killed() {
+  local d=$1 k=$2 rc=0
+  shift 2
+  run_in "$d" env TAPDYN_FAULT="kill:1:$k" mpirun --oversubscribe --allow-run-as-root -np 2 "$exe" "$@" -o out.dat \
+    2>"$work/$d.err" || rc=$?
+  [ "$rc" -ne 0 ] || fail "$d: killed rank: the run exited 0"
+  grep -q "on rank 1" "$work/$d.err" || { cat "$work/$d.err"; fail "$d: killed rank: the lost chunk of rank 1 is not named"; }
+  [ ! -e "$work/$d/out.dat" ] || fail "$d: killed rank: a partial out.dat was presented"
+  [ -f "$work/$d/out.dat.chunks/manifest" ] || fail "$d: killed rank: no checkpoint manifest"
+}
+killed kill 3 $sweep
 ls "$work/kill/" | grep -q "tmp" && echo "note: a temporary was left by the killed job: $(ls "$work/kill")"
 # Without --resume the checkpoint is not overwritten.
 rc=0
@@ -121,12 +126,7 @@ for k in 1 2 3; do
   [ "$(grep -o '[0-9]* particle-steps' "$work/dem$k.err")" = "$(grep -o '[0-9]* particle-steps' "$work/dem_plain.err")" ] ||
     { cat "$work/dem$k.err"; fail "dem sweep -np $k: particle-steps differ from the plain run's"; }
 done
-rc=0
-run_in dem_kill env TAPDYN_FAULT=kill:1:2 mpirun --oversubscribe --allow-run-as-root -np 2 "$exe" $dem -o out.dat \
-  2>"$work/dem_kill.err" || rc=$?
-[ "$rc" -ne 0 ] || fail "dem sweep, killed rank: the run exited 0"
-grep -q "on rank 1" "$work/dem_kill.err" || { cat "$work/dem_kill.err"; fail "dem sweep, killed rank: the lost chunk is not named"; }
-[ ! -e "$work/dem_kill/out.dat" ] || fail "dem sweep, killed rank: a partial out.dat was presented"
+killed dem_kill 1 $dem  # one value per chunk and rank 0 computes too: rank 1 may get only one
 run_in dem_kill mpi 3 "$exe" $dem -o out.dat --resume 2>"$work/dem_resume.err" ||
   { cat "$work/dem_resume.err"; fail "dem sweep --resume exited non-zero"; }
 grep -Eq "\([1-9][0-9]* resumed\)" "$work/dem_resume.err" || { cat "$work/dem_resume.err"; fail "dem sweep --resume reused no chunk"; }
