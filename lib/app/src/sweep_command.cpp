@@ -49,10 +49,18 @@ Status dem_sweep(const SweepCommand& f) {
   if (f.given.has("--max-period")) c.period.max_period = f.map.orbit.max_period;
   if (f.given.has("--period-tolerance")) c.period.tolerance = f.map.orbit.period_tolerance;
   validate(c);
-  cli::check_outputs(f.sys);
-  AtomicFile out(f.sys.output);
-  const auto summary = run_validated_dem_sweep(c, Provenance{"sweep", cli::command_line(), {}, {}}, out);
+  // MPI (docs/scaling.md): as for map sweeps, workers compute and only rank 0 writes.
+  const bool worker = distributed::is_worker();
+  if (!worker) cli::check_outputs(f.sys);
+  c.dist.resume = f.map.dist.resume;
+  c.dist.checkpoint = distributed::checkpoint_dir(f.sys.output);
+  AtomicFile out = worker ? AtomicFile(AtomicFile::Discard{}) : AtomicFile(f.sys.output);
+  const auto summary =
+      run_validated_dem_sweep(c, Provenance{"sweep", distributed::without_resume(cli::command_line()), {}, {}}, out);
+  if (worker) return Status::ok;
   out.commit();
+  distributed::remove_checkpoint(c.dist.checkpoint);
+  if (distributed::last_stats().used) cli::inform("sweep", distributed::last_stats().summary());
   report(std::to_string(summary.values) + " values: " + std::to_string(summary.ok) + " ok, " +
              std::to_string(summary.failed) + " failed; " + std::to_string(summary.particle_steps) + " particle-steps",
          summary.first_failure, f.sys.output);
