@@ -23,11 +23,17 @@ cli::Subcommand add_continue(CLI::App& app) {
   auto* sub = app.add_subcommand("continue", "continue a periodic orbit in one parameter; locate LP, PD, NS, BC");
   sub->footer("Example: tapdyn continue --system holmes --set alpha=0.8 --param gamma=1.3:5 --start 2 --ic 4.2,6.28 \\\n"
               "           --max-period 16 -o branch.dat --plot branch.png\n"
+              "       tapdyn continue --system com-map --set N=20 --param a=0.0001:0.01 --ic 3.4,6.3   (physical a in m)\n"
+              "       tapdyn continue --system tapped-ball-2e --param a_cm=0.05:0.6 --ic 0,0          (tap maps: a_cm in cm)\n"
+              "A physical parameter (com-map: e, a [m], omega [rad/s], T [s], N, g [m/s^2]) is continued through the\n"
+              "published conversion gamma = 2 omega^2 a (1 + e) N / g (Blackmore et al., Physica D 273-274, 14 (2014));\n"
+              "--set then takes physical parameters only. Events are reported in the continued parameter's unit.\n"
               "Events: LP fold, PD flip (period doubling), NS Neimark-Sacker, BC border collision (non-smooth maps).\n"
               "With --max-period the branch is switched at each flip onto the doubled period (cascades).\n"
               "Exit 1 if a branch failed (its part computed so far is still written).");
   cli::add_system_flags(*sub, f->sys);
-  sub->add_option("--param", f->param, "continued parameter and interval NAME=FROM:TO")->required()->type_name("NAME=FROM:TO");
+  sub->add_option("--param", f->param, "continued parameter and interval NAME=FROM:TO, in the parameter's unit (tapdyn systems NAME); "
+                  "a map parameter or, for com-map, a physical one (a in m, ...)")->required()->type_name("NAME=FROM:TO");
   sub->add_option_function<std::string>(
          "--start", [f](const std::string& v) { f->start = parse_double(v, "--start"); },
          "parameter value of the initial condition")

@@ -43,6 +43,51 @@ struct Family {
   }
 };
 
+template <class M>
+concept has_physical = requires(typename M::Physical p) { M::from_physical(p); };
+
+/// The catalogue map as a one-parameter family in one of its *physical* parameters (com-map's
+/// a in m, N, e, ...): the physical parameters of `sets` over the defaults, `param` set to v,
+/// then the map's published conversion M::from_physical (for com-map gamma = 2 omega^2 a (1 + e) N / g,
+/// Blackmore et al., Physica D 273-274, 14 (2014)). Unchecked inside the family: the corrector's
+/// difference steps may leave the interval by a hair (the endpoints are checked by validate).
+template <class M>
+struct PhysicalFamily {
+  typename M::Physical base;
+  std::string param;
+  M operator()(double v) const {
+    typename M::Physical p = base;
+    M::visit_physical(p, [&](const ParameterSpec& spec, double& field) {
+      if (spec.name == param) field = v;
+    });
+    return M::from_physical(p);
+  }
+};
+
+/// Unit of the continued parameter from the catalogue ("m" for com-map's a, "cm" for a_cm).
+std::string param_unit(const ContinueConfig& c) {
+  const ParameterInfo* p = maps::find_map(c.system).find_parameter(c.param);
+  return p ? p->units : std::string("1");
+}
+
+/// The map's own parameters at continued value v (for a physical parameter: the conversion's result).
+std::string own_parameters_at(const ContinueConfig& c, double v) {
+  std::vector<Assignment> at = c.sets;
+  at.push_back({c.param, v});
+  std::string s;
+  for (const auto& a : maps::parameters(maps::make_map(c.system, at))) s += (s.empty() ? "" : ", ") + a.name + " = " + format_double(a.value);
+  return s;
+}
+
+bool is_physical(const ContinueConfig& c) {
+  AnyMap m = maps::make_map(c.system, c.sets);
+  const auto& entry = maps::info(m);
+  if (maps::parameter_field(m, c.param)) return false;
+  for (const auto& p : entry.physical)
+    if (p.name == c.param) return true;
+  return false;
+}
+
 }  // namespace
 
 void validate(const PeriodicConfig& c) {
@@ -145,13 +190,8 @@ std::string orbits_report(const PeriodicConfig& c, const PeriodicRun& r) {
 void validate(const ContinueConfig& c) {
   AnyMap m = maps::make_map(c.system, c.sets);
   const auto& entry = maps::info(m);
-  if (!maps::parameter_field(m, c.param)) {
-    if (maps::has_parameter(entry, c.param)) {
-      throw InvalidArgument("continuation runs in the map's own parameters; '" + c.param + "' is a physical " +
-                            "parameter of " + entry.name + " (continue in gamma, rho or P instead)");
-    }
+  if (!maps::parameter_field(m, c.param) && !maps::has_parameter(entry, c.param))
     (void)maps::make_map(c.system, std::vector<Assignment>{{c.param, 0.0}});  // names the known parameters
-  }
   for (const auto& s : c.sets)
     if (s.name == c.param) throw InvalidArgument("parameter '" + c.param + "' is both continued (--param) and fixed (--set)");
   if (!(c.from < c.to)) {
@@ -162,8 +202,13 @@ void validate(const ContinueConfig& c) {
     throw InvalidArgument("--start " + format_double(c.start) + " is outside the interval [" + format_double(c.from) +
                           ", " + format_double(c.to) + "]");
   }
-  (void)maps::make_map(c.system, std::vector<Assignment>{{c.param, c.from}});
-  (void)maps::make_map(c.system, std::vector<Assignment>{{c.param, c.to}});
+  // The endpoints with the fixed parameters: a physical parameter cannot be mixed with the map's own
+  // (make_map names both), and every value, converted ones too, is checked against its interval.
+  for (double v : {c.from, c.to}) {
+    std::vector<Assignment> at = c.sets;
+    at.push_back({c.param, v});
+    (void)maps::make_map(c.system, at);
+  }
   if (!c.ic.empty()) entry.check_ic(c.ic);
   analysis::validate(c.options);
 }
@@ -173,19 +218,33 @@ ContinueRun run_continuation(const ContinueConfig& c) {
   const AnyMap base = maps::make_map(c.system, c.sets);
   const auto& entry = maps::info(base);
   const std::vector<double>& ic = c.ic.empty() ? entry.default_ic : c.ic;
+  const bool physical = is_physical(c);
   ContinueRun run;
   std::visit(
       [&](const auto& m) {
         using M = std::decay_t<decltype(m)>;
-        const Family<M> fam{base, c.param};
         const auto x0 = to_state<typename M::State>(ic);
         std::vector<int> dirs{c.options.direction};
         if (c.both_directions) dirs.push_back(-c.options.direction);
-        for (int dir : dirs) {
-          analysis::ContinuationOptions o = c.options;
-          o.direction = dir;
-          run.results.push_back(analysis::continue_orbit(fam, x0, c.start, c.from, c.to, o));
+        auto follow = [&](const auto& fam) {
+          for (int dir : dirs) {
+            analysis::ContinuationOptions o = c.options;
+            o.direction = dir;
+            run.results.push_back(analysis::continue_orbit(fam, x0, c.start, c.from, c.to, o));
+          }
+        };
+        if constexpr (has_physical<M>) {
+          if (physical) {
+            PhysicalFamily<M> fam{{}, c.param};
+            M::visit_physical(fam.base, [&](const ParameterSpec& spec, double& field) {
+              for (const auto& a : c.sets)
+                if (a.name == spec.name) field = a.value;
+            });
+            follow(fam);
+            return;
+          }
         }
+        follow(Family<M>{base, c.param});
       },
       base);
   return run;
@@ -195,9 +254,19 @@ void write_branches(const ContinueConfig& c, const ContinueRun& r, Provenance p,
   const AnyMap base = maps::make_map(c.system, c.sets);
   const auto& entry = maps::info(base);
   add_system_line(entry, p);
-  for (const auto& a : maps::parameters(base))
-    if (a.name != c.param) p.add("parameter " + a.name, a.value);
-  p.add("param " + c.param, format_double(c.from) + ":" + format_double(c.to));
+  const bool physical = is_physical(c);
+  if (physical) {
+    for (const auto& a : c.sets) p.add("physical " + a.name, a.value);
+    p.add("conversion", "ComMap::from_physical: rho = e, P = omega T, gamma = 2 omega^2 a (1 + e) N / g "
+                        "(Blackmore, Rosato, Tricoche, Urban & Zou, Physica D 273-274, 14 (2014))");
+    p.add("map parameters at FROM", own_parameters_at(c, c.from));
+    p.add("map parameters at TO", own_parameters_at(c, c.to));
+  } else {
+    for (const auto& a : maps::parameters(base))
+      if (a.name != c.param) p.add("parameter " + a.name, a.value);
+  }
+  p.add("param " + c.param, format_double(c.from) + ":" + format_double(c.to) + " (" + param_unit(c) +
+                                (physical ? ", physical" : "") + ")");
   p.add("start", c.start);
   std::string ic;
   const auto& icv = c.ic.empty() ? entry.default_ic : c.ic;
@@ -245,20 +314,25 @@ std::string continuation_report(const ContinueConfig& c, const ContinueRun& r) {
       s += "no branch: " + res.message + "\n";
       continue;
     }
-    s += "events (" + c.param + " located to locate_tolerance in arclength):\n";
+    const std::string unit = param_unit(c);
+    const bool physical = is_physical(c);
+    s += "events (" + c.param + " in " + unit + ", located to locate_tolerance in arclength):\n";
     for (const auto& e : res.events) {
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "  %s  period %-4d %s = %.12g  x0 = (", std::string(to_string(e.type)).c_str(),
-                    e.period, c.param.c_str(), e.parameter);
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "  %s  period %-4d %s = %.12g %s  x0 = (", std::string(to_string(e.type)).c_str(),
+                    e.period, c.param.c_str(), e.parameter, unit.c_str());
       s += buf;
       for (int i = 0; i < e.point.size(); ++i) s += (i ? ", " : "") + format_double(e.point(i));
-      s += ")\n";
+      s += ")";
+      if (physical) s += "  [" + own_parameters_at(c, e.parameter) + "]";
+      s += "\n";
     }
     if (res.cascade.size() >= 2) {
       s += "period-doubling cascade:\n";
       for (std::size_t k = 0; k < res.cascade.size(); ++k) {
         char buf[120];
-        std::snprintf(buf, sizeof buf, "  flip %zu  %s = %.12f", k + 1, c.param.c_str(), res.cascade[k]);
+        std::snprintf(buf, sizeof buf, "  flip %zu  %s = %.12g %s", k + 1, c.param.c_str(), res.cascade[k],
+                      param_unit(c).c_str());
         s += buf;
         if (k >= 2) {
           std::snprintf(buf, sizeof buf, "   delta = %.8f", res.feigenbaum[k - 2]);
