@@ -17,7 +17,8 @@ add_executable(tapdyn
   poincare.cpp
   dimension.cpp
   bihamiltonian.cpp
-  system_file.cpp)
+  system_file.cpp
+  validate.cpp)
 target_link_libraries(tapdyn PRIVATE tapdyn::app tapdyn::dem tapdyn::bsr tapdyn::hamiltonian tapdyn::bihamiltonian tapdyn::flows tapdyn::usersys GSL::gsl tapdyn::warnings)
 tapdyn_precompile(tapdyn)
 install(TARGETS tapdyn RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

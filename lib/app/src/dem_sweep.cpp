@@ -29,8 +29,9 @@ namespace {
      .source = "Walton & Braun, J. Rheol. 30, 949 (1986); section events: this toolkit (issue 13)",
      .variables = {"com_y_start", "com_v_start", "rise", "v_takeoff", "phase_impact", "v_impact"}});
 
-/// Sets real-valued case key `key` to v; throws InvalidArgument if it is unknown or not a number.
-void set_key(dem::DemCase& c, const std::string& key, double v) {
+}  // namespace
+
+void set_case_key(dem::DemCase& c, const std::string& key, double v) {
   bool found = false, real = false;
   visit_fields(c, [&](std::string_view name, auto& ref, const char*) {
     if (name != key) return;
@@ -55,6 +56,8 @@ void set_key(dem::DemCase& c, const std::string& key, double v) {
     throw InvalidArgument("--param: case key '" + key + "' is not a real number; sweepable keys: " + keys);
   }
 }
+
+namespace {
 
 dem::DemCase prepared(const dem::DemCase& base, long long taps) {
   dem::DemCase c = base;
@@ -92,15 +95,16 @@ void validate(const DemSweepConfig& c) {
                           ": more shards than grid values (" + std::to_string(c.param.count) + ")");
   for (double v : {c.param.from, c.param.to}) {
     dem::DemCase k = prepared(c.base, c.taps);
-    set_key(k, c.param.name, v);
+    set_case_key(k, c.param.name, v);
     (void)dem::build(k);  // names the key and its constraint
   }
 }
 
 DemColumnResult run_dem_column(const dem::DemCase& c, long long taps, long long transient,
-                               const analysis::SequencePeriodOptions& period) {
+                               const analysis::SequencePeriodOptions& period, double v0_shift) {
   const dem::DemCase k = prepared(c, taps);
-  const dem::DemSetup setup = dem::build(k);
+  dem::DemSetup setup = dem::build(k);
+  for (double& v : setup.v0) v += v0_shift;
   const dem::RunResult r = dem::run(setup.params, setup.y0, setup.v0, setup.options);
   DemColumnResult out;
   out.status = r.status;
@@ -162,7 +166,7 @@ DemSweepSummary run_dem_sweep(const DemSweepConfig& c, Provenance base, AtomicFi
       [&](long long k, detail::Slot& sl) {
         const double v = c.param.value(k);
         dem::DemCase kc = c.base;
-        set_key(kc, c.param.name, v);
+        set_case_key(kc, c.param.name, v);
         DemColumnResult r = run_dem_column(kc, c.taps, c.transient, c.period);
         std::string prefix;
         append_double(prefix, v);

@@ -40,9 +40,14 @@ struct DemColumnResult {
 };
 /// Runs the column of case `c` for `taps` periodic taps and detects the period of the vectors
 /// (com_y_start, com_v_start, rise = com_y_apex − com_y_start, v_takeoff, phase_impact, v_impact)
-/// of the taps after `transient`.
+/// of the taps after `transient`. `v0_shift` (cm/s) is added to every sphere's initial velocity (a
+/// perturbed twin run for divergence estimates; 0: the case as given).
 DemColumnResult run_dem_column(const dem::DemCase& c, long long taps, long long transient,
-                               const analysis::SequencePeriodOptions& period);
+                               const analysis::SequencePeriodOptions& period, double v0_shift = 0.0);
+
+/// Sets real-valued case key `key` of `c` to v (units of the case: cm, g, s); throws InvalidArgument
+/// naming the key if it is unknown (listing the keys) or not a real number (listing the real ones).
+void set_case_key(dem::DemCase& c, const std::string& key, double v);
 
 /// The section vector used for period detection and fitting (see run_dem_column).
 Eigen::VectorXd section_vector(const dem::TapSection& s);
