@@ -60,6 +60,9 @@ cli::Subcommand add_validate(CLI::App& app) {
   sub->add_option("--divergence-shift", c.divergence_shift, "twin run: added to every sphere's initial velocity (cm/s)")
       ->capture_default_str();
   sub->add_option("--divergence-taps", c.divergence_taps, "taps of a twin pair")->capture_default_str();
+  sub->add_option("--fit-values", c.fit_values,
+                  "grid values fitted (tapdyn fit's least squares, app/fit.hpp) for the '(fitted)' rows; 0: no fitted rows")
+      ->capture_default_str();
   sub->add_option("--landing-e", c.landing_e, "tapped-ball-2e: restitution of a flying ball's impacts (1; no fit)")
       ->capture_default_str();
   sub->add_option("--threads", c.threads, "OpenMP threads (0: all cores)")->capture_default_str();

@@ -23,6 +23,7 @@
 #include "tapdyn/core/system.hpp"
 #include "tapdyn/core/wrap.hpp"
 #include "tapdyn/dem/output.hpp"
+#include "tapdyn/app/fit.hpp"
 
 namespace tapdyn::app {
 
@@ -81,7 +82,7 @@ template <class M>
 double rise_of(const M& m, const std::string& model, const dem::DemCase& c, const state_t<M>& x) {
   if constexpr (is_tapped<M>) {
     const maps::TapBallEvents ev = m.events(x);
-    return ev.took_off ? ev.y_apex - x(0) : 0.0;
+    return ev.took_off ? ev.y_apex : 0.0;
   } else {
     const PhaseUnits u = phase_units(model, c);
     const double v = x(1);
@@ -105,7 +106,8 @@ bool state_from_dem(const std::string& model, const dem::DemCase& c, const dem::
   }
 }
 
-double dem_rise(const dem::TapSection& s) { return s.took_off ? s.com_y_apex - s.com_y_start : 0.0; }
+/// The DEM's observable: the apex of the tap's flight above the column's rest height (0 without a take-off).
+double dem_rise(const dem::TapSection& s, double rest) { return s.took_off ? s.com_y_apex - rest : 0.0; }
 
 /// Runs the DEM at each value in parallel (one run per value, results in value order: independent of
 /// the thread count).
@@ -176,9 +178,10 @@ std::string describe_model(const maps::AnyMap& m) {
 
 /// The model's part of the chain, on its concrete type.
 template <class M>
-void model_chain(const ValidateConfig& c, const DemValidation& d, ModelValidation& mv) {
-  const std::string& name = mv.model;
-  const auto map_at = [&](double v) { return std::get<M>(model_for_case(name, at_value(c.base, c.param.name, v), c.landing_e)); };
+void model_chain(const ValidateConfig& c, const DemValidation& d, ModelValidation& mv,
+                 const std::function<maps::AnyMap(const dem::DemCase&)>& make) {
+  const std::string name = maps::info(make(c.base)).name;
+  const auto map_at = [&](double v) { return std::get<M>(make(at_value(c.base, c.param.name, v))); };
   const SystemInfo& entry = maps::find_map(name);
   const std::vector<double>& ic = entry.default_ic;
   std::vector<state_t<M>> lasts;
@@ -190,6 +193,24 @@ void model_chain(const ValidateConfig& c, const DemValidation& d, ModelValidatio
     lasts.push_back(o.last);
   }
   mv.bracket = first_flip_bracket(d.values, mv.periods);
+  // No flip on the DEM's grid: look on a wider log grid (maps are cheap), from FROM/100 to 3 TO.
+  std::vector<double> ext_values;
+  std::vector<state_t<M>> ext_lasts;
+  if (!mv.bracket.found && c.param.from > 0) {
+    const ParamRange wide{c.param.name, c.param.from / 100, 3 * c.param.to, 61, GridScale::log};
+    std::vector<int> ps;
+    for (long long k = 0; k < wide.count; ++k) {
+      const double v = wide.value(k);
+      const ModelOrbit<M> o = model_orbit(map_at(v), name, at_value(c.base, c.param.name, v), c, entry.default_ic);
+      ext_values.push_back(v);
+      ps.push_back(o.period);
+      ext_lasts.push_back(o.last);
+    }
+    mv.bracket = first_flip_bracket(ext_values, ps);
+    if (mv.bracket.found) mv.outside = true;
+  }
+  const std::vector<double>& bvalues = ext_values.empty() ? d.values : ext_values;
+  const std::vector<state_t<M>>& blasts = ext_values.empty() ? lasts : ext_lasts;
 
   // Flip: continuation of the fixed point from the last period-1 grid value, checked against (and
   // replaced by, where it fails) bisection on the model's period.
@@ -199,16 +220,16 @@ void model_chain(const ValidateConfig& c, const DemValidation& d, ModelValidatio
       for (double v : vs) ps.push_back(model_orbit(map_at(v), name, at_value(c.base, c.param.name, v), c, ic).period);
       return ps;
     };
-    const FlipRefinement bis = refine_flip(periods, mv.bracket.lower, mv.bracket.upper, c.flip_tolerance * 1e-2, 3, 20);
+    const FlipRefinement bis = refine_flip(periods, mv.bracket.lower, mv.bracket.upper, c.flip_tolerance * 0.1, 3, 8);
     std::size_t i0 = 0;
-    while (d.values[i0] != mv.bracket.lower) ++i0;
+    while (bvalues[i0] != mv.bracket.lower) ++i0;
     std::string why;
     double cont = nan;
     try {
       analysis::ContinuationOptions o;
       o.step = 1e-3;
       o.max_points = 4000;
-      const auto res = analysis::continue_orbit(map_at, lasts[i0], mv.bracket.lower, mv.bracket.lower, c.param.to, o);
+      const auto res = analysis::continue_orbit(map_at, blasts[i0], mv.bracket.lower, mv.bracket.lower, bvalues.back(), o);
       for (const auto& e : res.events) {
         if (e.parameter <= mv.bracket.lower) continue;
         if (e.type == analysis::EventType::flip) {
@@ -220,6 +241,10 @@ void model_chain(const ValidateConfig& c, const DemValidation& d, ModelValidatio
         break;
       }
       if (std::isnan(cont) && why.empty()) why = "no flip on the branch (" + std::string(to_string(res.status)) + ": " + res.message + ")";
+      if constexpr (is_tapped<M>)
+        if (std::isnan(cont) && blasts[i0].cwiseAbs().maxCoeff() == 0.0)
+          why = "the fixed point is the ball at rest at the tap's start, (0, 0), on the edge h = 0 of the map's domain (h < 0 "
+                "has no image), where the central-difference Jacobian is undefined";
     } catch (const std::exception& ex) {
       why = std::string("continuation failed: ") + ex.what();
     }
@@ -250,7 +275,7 @@ void model_chain(const ValidateConfig& c, const DemValidation& d, ModelValidatio
       if (!state_from_dem<M>(name, kc, r.taps[static_cast<std::size_t>(j)], rest, x)) continue;
       const state_t<M> y = m(x);
       if (!y.allFinite()) continue;
-      const double pred = rise_of(m, name, kc, y), obs = dem_rise(r.taps[static_cast<std::size_t>(j + 1)]);
+      const double pred = rise_of(m, name, kc, y), obs = dem_rise(r.taps[static_cast<std::size_t>(j + 1)], rest);
       se += (pred - obs) * (pred - obs);
       sd += obs * obs;
       ++mv.predicted;
@@ -271,6 +296,14 @@ void model_chain(const ValidateConfig& c, const DemValidation& d, ModelValidatio
     lo.transient = 100;
     lo.exponents = 1;
     lo.blocks = 10;
+    if constexpr (is_tapped<M>) {
+      if (lasts[k].cwiseAbs().maxCoeff() == 0.0) {
+        // At rest at every tap start: every nearby state (h >= 0) comes to rest within the period too.
+        mv.lambda1.push_back(-std::numeric_limits<double>::infinity());
+        if (mv.lambda_note.empty()) mv.lambda_note = "-inf where the ball is at rest at every tap's start (nearby states come to rest too)";
+        continue;
+      }
+    }
     const auto res = analysis::lyapunov_spectrum(m, lasts[k], lo);
     if (res.status == Status::ok) {
       mv.lambda1.push_back(res.exponents(0));
@@ -283,7 +316,7 @@ void model_chain(const ValidateConfig& c, const DemValidation& d, ModelValidatio
 
 /// Least-squares slope of ln d_n (per tap) before saturation; nan if fewer than 5 usable taps.
 double divergence_rate(const std::vector<dem::TapSection>& a, const std::vector<dem::TapSection>& b, long long taps,
-                       std::string& note) {
+                       const dem::DemCase& c, std::string& note) {
   const std::size_t n = std::min({a.size(), b.size(), static_cast<std::size_t>(std::max(0LL, taps - 1))});
   std::vector<Eigen::VectorXd> xa, xb;
   for (std::size_t k = 0; k < n; ++k) {
@@ -294,8 +327,11 @@ double divergence_rate(const std::vector<dem::TapSection>& a, const std::vector<
     note = "no taps";
     return nan;
   }
-  Eigen::VectorXd scale = Eigen::VectorXd::Constant(xa.front().size(), 1e-300);
-  for (std::size_t k = 0; k < n; ++k) scale = scale.cwiseMax(xa[k].cwiseAbs()).cwiseMax(xb[k].cwiseAbs());
+  // Physical scales of the section vector (com_y_start, com_v_start, rise, v_takeoff, phase_impact, v_impact):
+  // heights by the sphere diameter, velocities by the floor's jump speed a pi / tau, the phase by 1.
+  const double u = std::max(c.amplitude * std::numbers::pi / c.tap_duration, 1e-300), len = c.diameter;
+  Eigen::VectorXd scale(6);
+  scale << len, u, len, u, 1.0, u;
   std::vector<double> ns, ls;
   double first = nan, last = nan;
   for (std::size_t k = 0; k < n; ++k) {
@@ -323,6 +359,108 @@ double divergence_rate(const std::vector<dem::TapSection>& a, const std::vector<
     sxx += (ns[k] - mn) * (ns[k] - mn);
   }
   return sxy / sxx;
+}
+
+FitPhysical physical_of(const dem::DemCase& k) {
+  FitPhysical p;
+  p.a_cm = k.amplitude;
+  p.tau_s = k.tap_duration;
+  p.T_s = 1.0 / k.frequency;
+  p.g_cm_s2 = k.gravity;
+  p.e = k.restitution;
+  p.N = static_cast<double>(k.n_spheres);
+  p.min_flight_s = k.min_flight;
+  return p;
+}
+
+/// The fitted family: each fitted parameter as a factor of its physical counterpart (the published
+/// conversion at the value; gamma/(2 omega^2 a (1 + e) N / g) for com-map), or as a value where it has
+/// none; the median over the fitted grid values of the converged fits.
+struct FittedFamily {
+  std::string model;
+  std::vector<std::string> names;
+  std::vector<double> factor;
+  std::vector<bool> scaled;
+  int fits = 0, converged = 0;
+  std::string note;
+  maps::AnyMap operator()(const dem::DemCase& k, double landing_e) const {
+    maps::AnyMap m = model_for_case(model, k, landing_e);
+    const SystemInfo& entry = maps::info(m);
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      double* f = maps::parameter_field(m, names[i]);
+      if (!f) continue;
+      double v = scaled[i] ? factor[i] * physical_counterpart(model, names[i], physical_of(k)) : factor[i];
+      if (const ParameterInfo* pi = entry.find_parameter(names[i])) {
+        // Keep the map's interval (a fitted restitution may come out a hair above 1).
+        const double lo = pi->min_open ? std::nextafter(pi->min, pi->max) : pi->min;
+        const double hi = pi->max_open ? std::nextafter(pi->max, pi->min) : pi->max;
+        v = std::clamp(v, lo, hi);
+      }
+      *f = v;
+    }
+    return m;
+  }
+};
+
+FittedFamily fit_family(const std::string& model, const ValidateConfig& c, const DemValidation& d) {
+  FittedFamily fam;
+  fam.model = model;
+  std::vector<std::size_t> at;
+  const auto n = static_cast<long long>(d.values.size());
+  const long long nf = std::min<long long>(c.fit_values, n);
+  for (long long j = 0; j < nf; ++j) at.push_back(static_cast<std::size_t>(nf == 1 ? n / 2 : j * (n - 1) / (nf - 1)));
+  std::vector<FitResult> fits(at.size());
+  std::vector<std::string> errors(at.size());
+  const int nt = detail::nthreads(c.threads);
+#pragma omp parallel for num_threads(nt) schedule(dynamic, 1)
+  for (long long jj = 0; jj < static_cast<long long>(at.size()); ++jj) {
+    const auto j = static_cast<std::size_t>(jj);
+    const std::size_t k = at[j];
+    const DemColumnResult& r = d.runs[k];
+    if (r.status != Status::ok) continue;
+    const auto nt_taps = static_cast<long long>(r.taps.size());
+    const long long end = c.transient + static_cast<long long>(std::floor((1.0 - c.holdout) * static_cast<double>(nt_taps - c.transient)));
+    std::vector<dem::TapSection> part(r.taps.begin() + c.transient, r.taps.begin() + end);
+    FitOptions o;
+    o.physical = physical_of(at_value(c.base, c.param.name, d.values[k]));
+    o.rest_height_cm = r.taps.front().com_y_start;
+    try {
+      fits[j] = fit_model(model, part, o);
+    } catch (const std::exception& ex) {
+      errors[j] = ex.what();
+    }
+  }
+  std::vector<std::vector<double>> vals;
+  for (std::size_t j = 0; j < fits.size(); ++j) {
+    if (!errors[j].empty()) {
+      if (fam.note.empty()) fam.note = "at " + format_double(d.values[at[j]]) + ": " + errors[j];
+      continue;
+    }
+    if (fits[j].names.empty()) continue;
+    ++fam.fits;
+    if (fits[j].status != FitStatus::converged) {
+      if (fam.note.empty()) fam.note = "at " + format_double(d.values[at[j]]) + ": " + std::string(to_string(fits[j].status)) + ", " + fits[j].message;
+      continue;
+    }
+    ++fam.converged;
+    if (fam.names.empty()) {
+      fam.names = fits[j].names;
+      vals.resize(fam.names.size());
+      fam.scaled.assign(fam.names.size(), false);
+    }
+    const FitPhysical ph = physical_of(at_value(c.base, c.param.name, d.values[at[j]]));
+    for (std::size_t i = 0; i < fam.names.size(); ++i) {
+      const double cp = physical_counterpart(model, fam.names[i], ph);
+      const bool sc = std::isfinite(cp) && cp != 0.0;
+      fam.scaled[i] = sc;
+      vals[i].push_back(sc ? fits[j].params[i] / cp : fits[j].params[i]);
+    }
+  }
+  for (auto& v : vals) {
+    std::sort(v.begin(), v.end());
+    fam.factor.push_back(v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
+  }
+  return fam;
 }
 
 }  // namespace
@@ -532,24 +670,46 @@ ValidationResult run_validation(const ValidateConfig& c) {
     for (std::size_t j = 0; j < base.size(); ++j) {
       std::string note;
       double rate = nan;
-      if (base[j].status == Status::ok && twin[j].status == Status::ok) rate = divergence_rate(base[j].taps, twin[j].taps, c.divergence_taps, note);
+      if (base[j].status == Status::ok && twin[j].status == Status::ok) rate = divergence_rate(base[j].taps, twin[j].taps, c.divergence_taps,
+                               at_value(c.base, c.param.name, d.divergence_values[j]), note);
       else note = "run failed: " + (base[j].status != Status::ok ? base[j].message : twin[j].message);
       d.divergence_rate.push_back(rate);
       d.divergence_note.push_back(note);
     }
   }
   for (const auto& name : c.models) {
-    ModelValidation mv;
-    mv.model = name;
-    const maps::AnyMap own = model_for_case(name, c.base, c.landing_e);
-    mv.parameters = describe_model(own) + (name == "tapped-ball-2e" ? " (e: --landing-e, no fit)" : " (from the case, no fit)");
-    std::visit(
-        [&](const auto& m) {
-          using M = std::decay_t<decltype(m)>;
-          if constexpr (is_model<M>) model_chain<M>(c, d, mv);
-        },
-        own);
-    res.models.push_back(std::move(mv));
+    for (int fitted = 0; fitted <= (c.fit_values > 0 ? 1 : 0); ++fitted) {
+      ModelValidation mv;
+      std::function<maps::AnyMap(const dem::DemCase&)> make;
+      if (fitted) {
+        const FittedFamily fam = fit_family(name, c, d);
+        mv.model = name + " (fitted)";
+        if (fam.converged == 0) {
+          mv.parameters = "no converged fit (" + std::to_string(fam.fits) + " tried" + (fam.note.empty() ? "" : "; " + fam.note) + ")";
+          mv.failed = true;
+          res.models.push_back(std::move(mv));
+          continue;
+        }
+        std::string ps;
+        for (std::size_t i = 0; i < fam.names.size(); ++i)
+          ps += (i ? ", " : "") + fam.names[i] + (fam.scaled[i] ? " = " + format_double(fam.factor[i]) + " x conversion" : " = " + format_double(fam.factor[i]));
+        mv.parameters = ps + " (median of " + std::to_string(fam.converged) + " converged fits of " + std::to_string(fam.fits) +
+                        " on the taps before the held-back ones)";
+        make = [fam, le = c.landing_e](const dem::DemCase& k) { return fam(k, le); };
+      } else {
+        mv.model = name;
+        make = [name, le = c.landing_e](const dem::DemCase& k) { return model_for_case(name, k, le); };
+        mv.parameters = describe_model(make(c.base)) +
+                        (name == "tapped-ball-2e" ? " (e: --landing-e, no fit)" : " (from the case, no fit)");
+      }
+      std::visit(
+          [&](const auto& m) {
+            using M = std::decay_t<decltype(m)>;
+            if constexpr (is_model<M>) model_chain<M>(c, d, mv, make);
+          },
+          make(c.base));
+      res.models.push_back(std::move(mv));
+    }
   }
   res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
@@ -581,16 +741,20 @@ double mean_finite(const std::vector<double>& v) {
 std::string validation_table(const ValidateConfig& c, const ValidationResult& r) {
   const auto& d = r.dem;
   const std::string unit = c.param.name == "amplitude" ? " cm" : "";
-  std::string s = "| model | first flip (" + c.param.name + unit + ") | DEM flip | relative error | method | one-step error of the rise (RMS cm, relative) | λ1 per tap (model) | DEM divergence per tap |\n";
+  std::string s = "| model | first flip (" + c.param.name + unit + ") | DEM flip | relative error | method | one-step error of the apex (RMS cm, relative) | λ1 per tap (model) | DEM divergence per tap |\n";
   s += "|---|---|---|---|---|---|---|---|\n";
   const double dflip = d.flip_found ? d.flip.estimate() : nan;
   std::string dl;
   for (std::size_t j = 0; j < d.divergence_values.size(); ++j) dl += (j ? ", " : "") + fmt_short(d.divergence_rate[j], "%.3g");
   for (const auto& m : r.models) {
+    if (m.failed) {
+      s += "| " + m.model + " | – | – | – | – | – | – | – |\n";
+      continue;
+    }
     std::string lam;
     for (std::size_t j = 0; j < m.lambda1.size(); ++j) lam += (j ? ", " : "") + fmt_short(m.lambda1[j], "%.3g");
     const double rel = (m.flip_found && d.flip_found) ? (m.flip - dflip) / dflip : nan;
-    s += "| " + m.model + " | " + (m.flip_found ? fmt_short(m.flip, "%.5g") : "none in range") + " | " +
+    s += "| " + m.model + " | " + (m.flip_found ? fmt_short(m.flip, "%.5g") + (m.outside ? " (outside the range)" : "") : "none (FROM/100 to 3 TO)") + " | " +
          (d.flip_found ? fmt_short(dflip, "%.5g") : "none in range") + " | " + (std::isnan(rel) ? "–" : fmt_short(100 * rel, "%+.1f") + " %") +
          " | " + (m.flip_found ? (m.flip_method.rfind("continuation", 0) == 0 ? "continuation" : "bisection") : "–") + " | " +
          fmt_short(m.prediction_rms) + ", " + fmt_short(m.prediction_relative, "%.3g") + " (" + std::to_string(m.predicted) + " taps) | " +
@@ -637,25 +801,29 @@ std::vector<std::string> write_validation(const ValidateConfig& c, const Validat
   try {
     {
       Provenance q = p;
-      q.note("one row per DEM tap: PARAM, status (0 ok), period (0: none up to max_period), then taps.dat's columns");
+      q.note("one row per DEM tap: PARAM, status (0 ok), period (0: none up to max_period), then taps.dat's columns, then");
+      q.note("apex_above_rest = com_y_apex - com_y_start of tap 0 (cm; 0 without a take-off): the observable compared with the models");
       dem::section_notes(q);
       std::vector<std::string> cols{c.param.name, "status", "period"};
       for (const auto& s : dem::section_columns()) cols.push_back(s);
+      cols.push_back("apex_above_rest");
       std::string body;
       for (std::size_t k = 0; k < d.values.size(); ++k) {
         std::string prefix = fmt(d.values[k]) + " " + std::to_string(code(d.runs[k].status)) + " " + std::to_string(d.runs[k].period) + " ";
         if (d.runs[k].status != Status::ok) {
           body += prefix;
-          for (std::size_t i = 0; i < dem::section_columns().size(); ++i) body += i ? " 0" : "0";
+          for (std::size_t i = 0; i <= dem::section_columns().size(); ++i) body += i ? " 0" : "0";
           body += '\n';
           continue;
         }
         const std::string rows = dem::section_rows(d.runs[k].taps);
-        std::size_t at = 0;
+        const double rest = d.runs[k].taps.front().com_y_start;
+        std::size_t at = 0, j = 0;
         while (at < rows.size()) {
           const std::size_t nl = rows.find('\n', at);
           body += prefix;
-          body.append(rows, at, nl - at + 1);
+          body.append(rows, at, nl - at);
+          body += " " + fmt(dem_rise(d.runs[k].taps[j++], rest)) + "\n";
           at = nl + 1;
         }
       }
@@ -668,7 +836,7 @@ std::vector<std::string> write_validation(const ValidateConfig& c, const Validat
       for (std::size_t i = 0; i < r.models.size(); ++i) q.note("model " + std::to_string(i) + " = " + r.models[i].model);
       std::string body;
       for (std::size_t i = 0; i < r.models.size(); ++i)
-        for (std::size_t k = 0; k < d.values.size(); ++k)
+        for (std::size_t k = 0; k < r.models[i].rises.size(); ++k)
           for (std::size_t j = 0; j < r.models[i].rises[k].size(); ++j)
             body += std::to_string(i) + " " + fmt(d.values[k]) + " " + std::to_string(r.models[i].periods[k]) + " " + std::to_string(j) + " " +
                     fmt(r.models[i].rises[k][j]) + "\n";
@@ -740,24 +908,27 @@ std::vector<std::string> write_validation(const ValidateConfig& c, const Validat
     }
     if (plot) {
       // Orbit diagrams side by side: the DEM, then each model, with the located flips as vertical lines.
-      const std::size_t panels = 1 + r.models.size();
+      std::size_t panels = 1;
+      for (const auto& m : r.models) panels += m.failed ? 0 : 1;
       const std::size_t cols = panels <= 3 ? panels : 3, rows = (panels + cols - 1) / cols;
       const std::string dem_file = stage + "/dem_orbits.dat", mod_file = stage + "/models_orbits.dat";
       std::string s = "set datafile commentschars '#'\nset multiplot layout " + std::to_string(rows) + "," + std::to_string(cols) +
                       " title " + gnuplot_quote(c.base.title + ": orbit diagrams over " + c.param.name) + "\n";
       s += "set key off\nset xlabel " + gnuplot_quote(c.param.name + (c.param.name == "amplitude" ? " (cm)" : "")) +
-           "\nset ylabel 'rise of the centre of mass per tap (cm)'\nset xrange [" + fmt(c.param.from) + ":" + fmt(c.param.to) + "]\n";
+           "\nset ylabel 'apex of the centre of mass above rest (cm)'\nset xrange [" + fmt(c.param.from) + ":" + fmt(c.param.to) + "]\n";
       auto arrow = [&](double x) {
         return "set arrow 1 from " + fmt(x) + ", graph 0 to " + fmt(x) + ", graph 1 nohead dt 2 lc rgb '#c02020'\n";
       };
       s += d.flip_found ? arrow(d.flip.estimate()) : "unset arrow 1\n";
       s += "set title 'DEM" + (d.flip_found ? std::string(": first flip ") + fmt_short(d.flip.estimate(), "%.4g") : std::string()) + "'\n";
-      s += "plot " + gnuplot_quote(dem_file) + " using 1:(($2 == 0 && $4 >= " + std::to_string(c.transient) +
-           " && $8 != 1) ? $15 - $6 : 1/0) with points pt 7 ps 0.3 lc rgb '#102040'\n";
+      const std::string apex_col = std::to_string(4 + dem::section_columns().size());
+      s += "plot " + gnuplot_quote(dem_file) + " using 1:(($2 == 0 && $4 >= " + std::to_string(c.transient) + ") ? $" + apex_col +
+           " : 1/0) with points pt 7 ps 0.3 lc rgb '#102040'\n";
       for (std::size_t i = 0; i < r.models.size(); ++i) {
         const auto& m = r.models[i];
-        s += m.flip_found ? arrow(m.flip) : "unset arrow 1\n";
-        s += "set title " + gnuplot_quote(m.model + (m.flip_found ? ": first flip " + fmt_short(m.flip, "%.4g") : std::string(": no flip in range"))) + "\n";
+        if (m.failed) continue;
+        s += m.flip_found && !m.outside ? arrow(m.flip) : "unset arrow 1\n";
+        s += "set title " + gnuplot_quote(m.model + (m.flip_found ? ": first flip " + fmt_short(m.flip, "%.4g") + (m.outside ? " (outside)" : "") : std::string(": no flip"))) + "\n";
         s += "plot " + gnuplot_quote(mod_file) + " using 2:($1 == " + std::to_string(i) + " ? $5 : 1/0) with points pt 7 ps 0.3 lc rgb '#205020'\n";
       }
       s += "unset multiplot\n";

@@ -2,7 +2,7 @@
 #pragma once
 /// `tapdyn validate`: the DEM column against its reduced maps over one case key (the tap amplitude).
 /// The chain: a DEM sweep (dem_sweep.hpp, parallel over values), the models' orbit diagrams over the
-/// same values in the same observable (the centre of mass's rise per tap, cm), the first period
+/// same values in the same observable (the centre of mass's apex above rest per tap, cm), the first period
 /// doubling located in the DEM (period detection on the sweep, refined by extra DEM runs) and in each
 /// model (continuation of the fixed point, or bisection on the model's period where continuation
 /// cannot follow the non-smooth map), the one-step prediction error on held-back taps, and each
@@ -35,8 +35,9 @@ const std::vector<std::string>& validation_models();
 /// Throws InvalidArgument for an unknown model, naming the nearest known one.
 maps::AnyMap model_for_case(const std::string& model, const dem::DemCase& c, double landing_e);
 
-/// Rise of the centre of mass in the tap that starts from model state x (cm): tapped maps: apex of the
-/// flight above the height at the tap's start (0 without a take-off); com-map and holmes: the flight
+/// The compared observable, the apex of the tap's flight above the rest height (cm), for model state x:
+/// tapped maps: the apex of the flight above the floor's rest level (0 without a take-off); the DEM:
+/// com_y_apex − the com height at rest (tap 0's start); com-map and holmes: the flight
 /// of the phase velocity v (v = 2 omega V / g*, V the launch velocity), H = v^2 g* / (8 omega^2),
 /// g* = g/N (com-map) or g (holmes), converted to cm; 0 for v <= 0.
 double model_rise(const maps::AnyMap& model, const dem::DemCase& c, const Eigen::VectorXd& x);
@@ -77,7 +78,7 @@ struct ValidateConfig {
   long long taps = 200;                    ///< DEM taps per value
   long long transient = 50;                ///< DEM taps left out of period detection, plots and errors
   long long trial_taps = 10;               ///< the time-step rule's trial run covers tap_start + this many taps (0: the whole run)
-  long long model_transient = 10000;       ///< model iterations before its orbit is recorded (maps are cheap)
+  long long model_transient = 2000;        ///< model iterations before its orbit is recorded (maps are cheap)
   analysis::SequencePeriodOptions period;  ///< period detection on the DEM's section vectors
   double model_period_tolerance = 1e-6;    ///< relative period tolerance on the models' (noise-free) sequences
   double flip_tolerance = 0.005;           ///< flips are refined until the bracket is <= this × its upper end
@@ -87,6 +88,7 @@ struct ValidateConfig {
   int divergence_values = 5;               ///< grid values (evenly spread) with a perturbed twin DEM run
   double divergence_shift = 1e-3;          ///< twin run: initial velocity of every sphere + this (cm/s)
   long long divergence_taps = 60;          ///< taps compared in a twin pair (from the first)
+  int fit_values = 9;                      ///< grid values (evenly spread) fitted for the "(fitted)" rows (app/fit.hpp); 0: no fits
   double landing_e = 0.1;                  ///< tapped-ball-2e: restitution of a flying ball's impacts without a fit
   int threads = 0;                         ///< OpenMP threads (0: the runtime's default)
 };
@@ -103,6 +105,8 @@ struct ModelValidation {
   FlipBracket bracket;                    ///< on the grid
   bool flip_found = false;
   double flip = 0.0;                      ///< located first flip (units of the swept key)
+  bool failed = false;                    ///< no model to run (the fit did not converge anywhere): only `parameters` is meaningful
+  bool outside = false;                   ///< found on a wider grid (FROM/100 to 3 TO): outside the DEM's range
   std::string flip_method;                ///< "continuation (PD)" or "bisection on the period" and why
   double prediction_rms = 0.0;            ///< RMS one-step error of the rise on held-back DEM taps (cm)
   double prediction_relative = 0.0;       ///< prediction_rms / RMS of the DEM's rises there
