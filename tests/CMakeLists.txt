@@ -58,7 +58,12 @@ catch_discover_tests(tapdyn_flows_peer_tests TEST_SPEC "[peer]" TEST_PREFIX "flo
   PROPERTIES LABELS peer SKIP_REGULAR_EXPRESSION "SKIPPED:")
 tapdyn_add_tests(app
   SOURCES app/sweep_test.cpp app/scan2d_test.cpp app/merge_test.cpp app/column_map_test.cpp
+          app/validate_test.cpp
   LIBS tapdyn::app)
+target_compile_definitions(tapdyn_app_tests PRIVATE
+  TAPDYN_EXE="$<TARGET_FILE:tapdyn>"
+  TAPDYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(tapdyn_app_tests tapdyn)
 tapdyn_add_tests(tools
   SOURCES tools/cli_test.cpp tools/golden_test.cpp tools/hamiltonian_cli_test.cpp tools/bsr_cli_test.cpp
           tools/flows_cli_test.cpp tools/usersys_cli_test.cpp

@@ -69,6 +69,25 @@ Eigen::VectorXd model_section(const M& m, const state_t<M>& x) {
   return Eigen::Map<Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
+/// Smallest period p <= max_period of the last repeats·p pairs agreeing to tol·(1 + |x_i|) (absolute
+/// near 0: a map's fixed point with a component at 0, such as the com-map's (pi/2, 0), carries
+/// round-off of 1e-16 there, which a purely relative test would take as aperiodic); 0 if none.
+int model_period(const std::vector<Eigen::VectorXd>& xs, const analysis::SequencePeriodOptions& o, double tol) {
+  const auto m = static_cast<long long>(xs.size());
+  for (int p = 1; p <= o.max_period; ++p) {
+    const long long first = m - p - static_cast<long long>(o.repeats) * p;
+    if (first < 0) return 0;
+    bool ok = true;
+    for (long long n = first; n < m - p && ok; ++n) {
+      const auto& a = xs[static_cast<std::size_t>(n)];
+      const auto& b = xs[static_cast<std::size_t>(n + p)];
+      for (Eigen::Index i = 0; i < a.size() && ok; ++i) ok = std::abs(b(i) - a(i)) <= tol * (1.0 + std::abs(a(i)));
+    }
+    if (ok) return p;
+  }
+  return 0;
+}
+
 /// Phase frequency and effective gravity (cm/s^2) of the phase-velocity maps.
 struct PhaseUnits {
   double omega = 0.0, g = 0.0;
@@ -109,6 +128,20 @@ bool state_from_dem(const std::string& model, const dem::DemCase& c, const dem::
 /// The DEM's observable: the apex of the tap's flight above the column's rest height (0 without a take-off).
 double dem_rise(const dem::TapSection& s, double rest) { return s.took_off ? s.com_y_apex - rest : 0.0; }
 
+/// The DEM run's period on physical scales: the section vector divided by (d, aπ/τ, d, aπ/τ, 1, aπ/τ)
+/// and compared as model_period does (tolerance · (1 + |x|)): a settled column's start velocity jitters
+/// by ~0.03 cm/s about 0, which a test relative to each component's own size takes as aperiodic.
+int dem_period(const DemColumnResult& r, const dem::DemCase& c, long long transient, const analysis::SequencePeriodOptions& o) {
+  if (r.status != Status::ok) return 0;
+  const double u = std::max(c.amplitude * std::numbers::pi / c.tap_duration, 1e-300), len = c.diameter;
+  Eigen::VectorXd scale(6);
+  scale << len, u, len, u, 1.0, u;
+  std::vector<Eigen::VectorXd> xs;
+  for (const auto& s : r.taps)
+    if (s.tap >= transient) xs.push_back(section_vector(s).cwiseQuotient(scale));
+  return model_period(xs, o, o.tolerance);
+}
+
 /// Runs the DEM at each value in parallel (one run per value, results in value order: independent of
 /// the thread count).
 std::vector<DemColumnResult> dem_batch(const ValidateConfig& c, const std::vector<double>& values, long long taps,
@@ -120,8 +153,10 @@ std::vector<DemColumnResult> dem_batch(const ValidateConfig& c, const std::vecto
 #pragma omp parallel for num_threads(nt) schedule(dynamic, 1)
   for (long long k = 0; k < n; ++k) {
     const auto i = static_cast<std::size_t>(k);
-    out[i] = run_dem_column(at_value(base, c.param.name, values[i]), taps, c.transient < taps ? c.transient : 0,
-                            c.period, v0_shift);
+    const dem::DemCase kc = at_value(base, c.param.name, values[i]);
+    const long long tr = c.transient < taps ? c.transient : 0;
+    out[i] = run_dem_column(kc, taps, tr, c.period, v0_shift);
+    out[i].period = dem_period(out[i], kc, tr, c.period);
   }
   return out;
 }
@@ -162,11 +197,7 @@ ModelOrbit<M> model_orbit(const M& m, const std::string& model, const dem::DemCa
     o.finite = x.allFinite();
   }
   o.last = x;
-  if (o.finite) {
-    analysis::SequencePeriodOptions po = cfg.period;
-    po.tolerance = cfg.model_period_tolerance;
-    o.period = analysis::sequence_period(xs, po);
-  }
+  if (o.finite) o.period = model_period(xs, cfg.period, cfg.model_period_tolerance);
   return o;
 }
 
@@ -780,7 +811,7 @@ std::vector<std::string> write_validation(const ValidateConfig& c, const Validat
   p.add("transient", c.transient);
   p.add("trial_taps", c.trial_taps);
   p.add("model_transient", c.model_transient);
-  p.add("period_tolerance (DEM)", c.period.tolerance);
+  p.add("period_tolerance (DEM, on physical scales d, a pi/tau, 1)", c.period.tolerance);
   p.add("period_tolerance (models)", c.model_period_tolerance);
   p.add("max_period", static_cast<long long>(c.period.max_period));
   p.add("flip_tolerance", c.flip_tolerance);

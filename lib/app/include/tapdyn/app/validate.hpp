@@ -80,7 +80,7 @@ struct ValidateConfig {
   long long trial_taps = 10;               ///< the time-step rule's trial run covers tap_start + this many taps (0: the whole run)
   long long model_transient = 2000;        ///< model iterations before its orbit is recorded (maps are cheap)
   analysis::SequencePeriodOptions period;  ///< period detection on the DEM's section vectors
-  double model_period_tolerance = 1e-6;    ///< relative period tolerance on the models' (noise-free) sequences
+  double model_period_tolerance = 1e-6;    ///< period tolerance on the models' (noise-free) sequences: |Δx_i| <= this · (1 + |x_i|)
   double flip_tolerance = 0.005;           ///< flips are refined until the bracket is <= this × its upper end
   int flip_points = 3;                     ///< DEM runs per refinement round (run in parallel)
   int flip_rounds = 6;                     ///< largest number of refinement rounds
