@@ -22,7 +22,7 @@
 #include "tapdyn/core/number.hpp"
 #include "tapdyn/core/system.hpp"
 #include "tapdyn/core/wrap.hpp"
-#include "tapdyn/dem/output.hpp"
+#include "tapdyn/app/dem_run.hpp"
 #include "tapdyn/app/fit.hpp"
 
 namespace tapdyn::app {
@@ -834,20 +834,20 @@ std::vector<std::string> write_validation(const ValidateConfig& c, const Validat
       Provenance q = p;
       q.note("one row per DEM tap: PARAM, status (0 ok), period (0: none up to max_period), then taps.dat's columns, then");
       q.note("apex_above_rest = com_y_apex - com_y_start of tap 0 (cm; 0 without a take-off): the observable compared with the models");
-      dem::section_notes(q);
+      dem_section_notes(q);
       std::vector<std::string> cols{c.param.name, "status", "period"};
-      for (const auto& s : dem::section_columns()) cols.push_back(s);
+      for (const auto& s : dem_section_columns()) cols.push_back(s);
       cols.push_back("apex_above_rest");
       std::string body;
       for (std::size_t k = 0; k < d.values.size(); ++k) {
         std::string prefix = fmt(d.values[k]) + " " + std::to_string(code(d.runs[k].status)) + " " + std::to_string(d.runs[k].period) + " ";
         if (d.runs[k].status != Status::ok) {
           body += prefix;
-          for (std::size_t i = 0; i <= dem::section_columns().size(); ++i) body += i ? " 0" : "0";
+          for (std::size_t i = 0; i <= dem_section_columns().size(); ++i) body += i ? " 0" : "0";
           body += '\n';
           continue;
         }
-        const std::string rows = dem::section_rows(d.runs[k].taps);
+        const std::string rows = dem_section_rows(d.runs[k].taps);
         const double rest = d.runs[k].taps.front().com_y_start;
         std::size_t at = 0, j = 0;
         while (at < rows.size()) {
@@ -952,7 +952,7 @@ std::vector<std::string> write_validation(const ValidateConfig& c, const Validat
       };
       s += d.flip_found ? arrow(d.flip.estimate()) : "unset arrow 1\n";
       s += "set title 'DEM" + (d.flip_found ? std::string(": first flip ") + fmt_short(d.flip.estimate(), "%.4g") : std::string()) + "'\n";
-      const std::string apex_col = std::to_string(4 + dem::section_columns().size());
+      const std::string apex_col = std::to_string(4 + dem_section_columns().size());
       s += "plot " + gnuplot_quote(dem_file) + " using 1:(($2 == 0 && $4 >= " + std::to_string(c.transient) + ") ? $" + apex_col +
            " : 1/0) with points pt 7 ps 0.3 lc rgb '#102040'\n";
       for (std::size_t i = 0; i < r.models.size(); ++i) {
