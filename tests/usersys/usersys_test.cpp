@@ -425,9 +425,10 @@ TEST_CASE("XPPAUT .ode files: units in '# tapdyn: units NAME = UNITS' comments",
   CHECK(s.parameters[0].units == "1/s");
   CHECK(s.parameters[1].units == "unspecified");
   CHECK(s.variables[0].units == "cm");
-  // Errors name line and column: an unknown name at the name, a malformed comment at "tapdyn:".
+  // Errors name line and column (1-based): an unknown name at the name ("q" is the 17th character), a
+  // malformed comment at "tapdyn:".
   CHECK(parse_message("par a=2\n# tapdyn: units q = cm\nx'=-a*x\n", "ode") ==
-        "test.ode:2:16: units for 'q', which is neither a parameter nor a variable");
+        "test.ode:2:17: units for 'q', which is neither a parameter nor a variable");
   CHECK(parse_message("par a=2\n  # tapdyn: colour a = red\nx'=-a*x\n", "ode")
             .starts_with("test.ode:2:5: '# tapdyn: colour a = red': expected '# tapdyn: units NAME = UNITS'"));
   // Ordinary comments stay comments.
