@@ -48,7 +48,7 @@ cli::Subcommand add_validate(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--model-transient", c.model_transient, "model iterations before its orbit is recorded")->capture_default_str();
   sub->add_option("--max-period", c.period.max_period, "largest period detected")->capture_default_str();
-  sub->add_option("--period-tolerance", c.period.tolerance, "DEM period detection: relative tolerance per section variable")
+  sub->add_option("--period-tolerance", c.period.tolerance, "DEM period detection: tolerance per section variable on physical scales (d, a pi/tau, 1); docs/validation.md")
       ->capture_default_str();
   sub->add_option("--flip-tolerance", c.flip_tolerance, "flips are refined until the bracket is this fraction of its upper end")
       ->capture_default_str();

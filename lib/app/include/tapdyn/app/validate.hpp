@@ -79,7 +79,13 @@ struct ValidateConfig {
   long long transient = 50;                ///< DEM taps left out of period detection, plots and errors
   long long trial_taps = 10;               ///< the time-step rule's trial run covers tap_start + this many taps (0: the whole run)
   long long model_transient = 2000;        ///< model iterations before its orbit is recorded (maps are cheap)
-  analysis::SequencePeriodOptions period;  ///< period detection on the DEM's section vectors
+  /// Period detection on the DEM's section vectors (scaled by d, aπ/τ, 1; |Δx_i| <= tolerance·(1 + |x_i|)).
+  /// Tolerance 0.05, measured (docs/validation.md): on the 20-sphere Fig. 5 column (26 amplitudes
+  /// 0.1–0.6 cm, 120 taps, 40 transient) the period-1 runs (a <= 0.30 cm) repeat only to 0.002–0.036
+  /// (the impact velocity's chatter is the noisiest component, 0.036 at a = 0.2 cm) and the clean
+  /// period-2 runs (0.48–0.54 cm) to 0.009–0.033, while the first runs past the loss of period 1
+  /// (0.32, 0.34 cm) deviate by 0.12–0.18: 0.05 lies in that gap. The old 1e-3 found no period anywhere.
+  analysis::SequencePeriodOptions period{.max_period = 8, .tolerance = 0.05, .repeats = 3};
   double model_period_tolerance = 1e-6;    ///< period tolerance on the models' (noise-free) sequences: |Δx_i| <= this · (1 + |x_i|)
   double flip_tolerance = 0.005;           ///< flips are refined until the bracket is <= this × its upper end
   int flip_points = 3;                     ///< DEM runs per refinement round (run in parallel)
