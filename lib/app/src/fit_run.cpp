@@ -39,18 +39,6 @@ std::string case_unit(const std::string& key) {
   return "case units";
 }
 
-/// The case's physical tap from its keys.
-FitPhysical physical_of(const dem::DemCase& c) {
-  FitPhysical p;
-  p.a_cm = c.amplitude;
-  p.tau_s = c.tap_duration;
-  p.T_s = 1.0 / c.frequency;
-  p.g_cm_s2 = c.gravity;
-  p.e = c.restitution;
-  p.N = static_cast<double>(c.n_spheres);
-  p.min_flight_s = c.min_flight;
-  return p;
-}
 
 /// Sets case key `key` from its text in a header line; returns false if it is not a case key.
 bool set_case_key(dem::DemCase& c, const std::string& key, const std::string& text, const std::string& where) {
@@ -98,6 +86,18 @@ void append_cell(std::string& row, double v) {
 }
 
 }  // namespace
+
+FitPhysical physical_of(const dem::DemCase& c) {
+  FitPhysical p;
+  p.a_cm = c.amplitude;
+  p.tau_s = c.tap_duration;
+  p.T_s = 1.0 / c.frequency;
+  p.g_cm_s2 = c.gravity;
+  p.e = c.restitution;
+  p.N = static_cast<double>(c.n_spheres);
+  p.min_flight_s = c.min_flight;
+  return p;
+}
 
 SectionData read_section_data(const std::string& path) {
   const TableText t = read_table_text(path);

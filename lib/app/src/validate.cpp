@@ -392,18 +392,6 @@ double divergence_rate(const std::vector<dem::TapSection>& a, const std::vector<
   return sxy / sxx;
 }
 
-FitPhysical physical_of(const dem::DemCase& k) {
-  FitPhysical p;
-  p.a_cm = k.amplitude;
-  p.tau_s = k.tap_duration;
-  p.T_s = 1.0 / k.frequency;
-  p.g_cm_s2 = k.gravity;
-  p.e = k.restitution;
-  p.N = static_cast<double>(k.n_spheres);
-  p.min_flight_s = k.min_flight;
-  return p;
-}
-
 /// The fitted family: each fitted parameter as a factor of its physical counterpart (the published
 /// conversion at the value; gamma/(2 omega^2 a (1 + e) N / g) for com-map), or as a value where it has
 /// none; the median over the fitted grid values of the converged fits.

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "tapdyn/core/table.hpp"
+#include "tapdyn/dem/case.hpp"
 #include "tapdyn/dem/sections.hpp"
 
 namespace tapdyn::app {
@@ -44,6 +45,9 @@ struct FitPhysical {
   double N = 20;           ///< spheres in the column (case key n_spheres)
   double min_flight_s = 5e-4;  ///< the DEM's min_flight (s): the tapped-ball's events() use the same take-off rule
 };
+/// The physical tap of a DEM case: a_cm = amplitude, tau_s = tap_duration, T_s = 1/frequency,
+/// g_cm_s2 = gravity, e = restitution, N = n_spheres, min_flight_s = min_flight (the case's units).
+FitPhysical physical_of(const dem::DemCase& c);
 /// The names of FitPhysical's fields as --set keys, with their units: a_cm (cm), tau_s (s), T_s (s),
 /// g_cm_s2 (cm/s^2), e (1), N (1).
 const std::vector<std::pair<std::string, std::string>>& fit_physical_keys();
