@@ -34,7 +34,7 @@ endfunction()
 
 tapdyn_add_tests(core
   SOURCES core/number_test.cpp core/spec_test.cpp core/table_test.cpp core/wrap_test.cpp
-          core/placement_test.cpp core/floor_test.cpp
+          core/placement_test.cpp core/floor_test.cpp core/units_test.cpp
   LIBS tapdyn::core)
 tapdyn_add_tests(maps
   SOURCES maps/conformance_test.cpp maps/catalogue_test.cpp maps/com_map_test.cpp

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: MIT
 // Case files: loading, overrides, and one clear message per kind of bad input.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
 #include "support/files.hpp"
 #include "support/catch.hpp"
 #include "tapdyn/core/error.hpp"
+#include "tapdyn/core/units.hpp"
 #include "tapdyn/dem/case.hpp"
 
 using Catch::Matchers::WithinAbs;
@@ -97,4 +99,40 @@ TEST_CASE("bad physical input: one message naming the key and the constraint", "
     apply_setting(c, b.set);
     CHECK_THROWS_WITH(build(c), Contains(b.says));
   }
+}
+
+TEST_CASE("case values may carry a unit; one of another dimension is refused", "[unit]") {
+  DemCase c;
+  apply_setting(c, "amplitude=1.5mm");
+  CHECK(c.amplitude == 1.5 * (1e-3 / 1e-2));  // mm -> cm: the one product convert_unit computes
+  apply_setting(c, "frequency=10 Hz");
+  CHECK(c.frequency == 10.0);
+  apply_setting(c, "amplitude=0.0015");  // a bare number is in the documented unit (cm)
+  CHECK(c.amplitude == 0.0015);
+  CHECK_THROWS_WITH(apply_setting(c, "amplitude=3s"), Contains("--set amplitude is a length (cm); 's' is a time"));
+  CHECK_THROWS_WITH(apply_setting(c, "tap_duration=5cm"), Contains("is a time (s)"));
+  CHECK_THROWS_WITH(apply_setting(c, "restitution=0.9cm"), Contains("is a pure number"));
+  TempDir d("dem_case_units");
+  const std::string path = d.file("u.toml");
+  std::ofstream(path) << "amplitude = \"1.5 mm\"\ndensity = \"2500 kg/m^3\"\n";
+  const DemCase u = load_case(path);
+  CHECK(u.amplitude == 1.5 * (1e-3 / 1e-2));
+  CHECK(u.density == 2500.0 * (1.0 / 1e3));
+  std::ofstream(path) << "tap_duration = \"0.05 m\"\n";
+  CHECK_THROWS_WITH(load_case(path), Contains("case key 'tap_duration'") && Contains("is a time (s)"));
+}
+
+TEST_CASE("every real-valued case key documents its unit or is a pure number by name", "[unit]") {
+  // The unit a bare value is taken in comes from the key's description: a physical key without one
+  // would take any written unit as an error and hide its own. The pure numbers are listed here.
+  const std::vector<std::string> pure = {"restitution", "steps_per_contact", "max_overlap_fraction"};
+  DemCase c;
+  visit_fields(c, [&](std::string_view name, auto& ref, const char* doc) {
+    using T = std::remove_reference_t<decltype(ref)>;
+    if constexpr (std::is_same_v<T, double>) {
+      CAPTURE(name, doc);
+      const bool is_pure = std::find(pure.begin(), pure.end(), name) != pure.end();
+      CHECK(unit_in_text(doc).empty() == is_pure);
+    }
+  });
 }

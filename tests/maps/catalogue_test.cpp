@@ -48,3 +48,16 @@ TEST_CASE("com-map converts physical parameters", "[unit]") {
   const std::vector<Assignment> bad_n{{"N", 0}};
   CHECK_THROWS_AS(make_map("com-map", bad_n), InvalidArgument);
 }
+
+TEST_CASE("parameters given with a unit are converted to the declared one, other dimensions refused", "[unit]") {
+  // The com-map's physical amplitude is in m, the tap maps' in cm: "0.2cm" means the same tap to both.
+  const std::vector<Assignment> in_cm{{"a", 0.2, "cm"}, {"e", 0.9}, {"N", 20}};
+  const std::vector<Assignment> in_m{{"a", 0.2 * (1e-2 / 1.0)}, {"e", 0.9}, {"N", 20}};  // convert_unit's product
+  CHECK(std::get<ComMap>(make_map("com-map", in_cm)).gamma == std::get<ComMap>(make_map("com-map", in_m)).gamma);
+  const std::vector<Assignment> tap_mm{{"a_cm", 2.0, "mm"}};
+  CHECK(std::get<TappedBallMap>(make_map("tapped-ball", tap_mm)).a == 2.0 * (1e-3 / 1e-2));
+  const std::vector<Assignment> wrong{{"a", 0.05, "s"}};
+  CHECK_THROWS_WITH(make_map("com-map", wrong), Catch::Contains("com-map parameter a is a length (m); 's' is a time"));
+  const std::vector<Assignment> pure{{"gamma", 3.0, "cm"}};
+  CHECK_THROWS_WITH(make_map("com-map", pure), Catch::Contains("is a pure number"));
+}

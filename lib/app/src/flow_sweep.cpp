@@ -109,7 +109,7 @@ FlowSweepSummary run_validated_flow_sweep(const FlowSweepConfig& c, Provenance p
                             ", ic " + std::to_string(j) + ": " + messages[g][j];
     }
   add_system_line(e, p);
-  for (const auto& a : c.sets) p.add(a.name, a.value);
+  for (const auto& a : c.sets) add_assignment_line(a, p, "");
   p.add("param", c.param.name + "=" + c.param.to_string());
   for (std::size_t j = 0; j < ics.size(); ++j) {
     std::string s;

@@ -77,7 +77,7 @@ inline void describe_system(const std::string& system, const std::vector<Assignm
                      const std::vector<const ParamRange*>& swept, Provenance& p) {
   const SystemInfo& entry = maps::find_map(system);
   add_system_line(entry, p);
-  for (const auto& s : sets) p.add("set " + s.name, s.value);
+  for (const auto& s : sets) add_assignment_line(s, p);
   std::vector<Assignment> first = sets;
   for (const ParamRange* r : swept) first.push_back({r->name, r->from});
   for (const auto& a : maps::parameters(maps::make_map(system, first))) {

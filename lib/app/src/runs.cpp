@@ -26,7 +26,7 @@ void describe(const RunSpec& s, Provenance& p) {
   const auto m = maps::make_map(s.system, s.sets);
   const auto& entry = maps::info(m);
   add_system_line(entry, p);
-  for (const auto& a : s.sets) p.add("set " + a.name, a.value);
+  for (const auto& a : s.sets) add_assignment_line(a, p);
   for (const auto& a : maps::parameters(m)) p.add("parameter " + a.name, a.value);
   const auto ics = effective_ics(s);
   for (std::size_t i = 0; i < ics.size(); ++i) {

@@ -8,6 +8,7 @@
 
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/number.hpp"
+#include "tapdyn/core/units.hpp"
 
 namespace tapdyn {
 
@@ -40,7 +41,9 @@ Assignment parse_assignment(std::string_view text, std::string_view what) {
   const std::size_t eq = name_end(text, what, "NAME=VALUE");
   Assignment a;
   a.name = std::string(text.substr(0, eq));
-  a.value = parse_double(text.substr(eq + 1), std::string(what) + " " + a.name);
+  Quantity q = parse_quantity(text.substr(eq + 1), std::string(what) + " " + a.name);
+  a.value = q.value;
+  a.unit = std::move(q.unit);
   return a;
 }
 

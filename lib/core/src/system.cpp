@@ -9,6 +9,7 @@
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/number.hpp"
 #include "tapdyn/core/table.hpp"
+#include "tapdyn/core/units.hpp"
 
 namespace tapdyn {
 
@@ -60,6 +61,12 @@ void SystemInfo::check_value(const ParameterInfo& p, double v) const {
   }
 }
 
+double SystemInfo::bound_value(const ParameterInfo& p, const Assignment& a) const {
+  const double v = convert_unit(a.value, a.unit, p.units, name + " parameter " + p.name);
+  check_value(p, v);
+  return v;
+}
+
 void SystemInfo::check_ic(std::span<const double> ic, std::string_view what) const {
   if (ic.size() != variables.size()) {
     std::string vars;
@@ -71,6 +78,11 @@ void SystemInfo::check_ic(std::span<const double> ic, std::string_view what) con
     if (!std::isfinite(ic[i]))
       throw InvalidArgument(std::string(what) + " " + variables[i] + " = " + format_double(ic[i]) +
                             "; must be finite");
+}
+
+void add_assignment_line(const Assignment& a, Provenance& p, std::string_view prefix) {
+  if (a.unit.empty()) p.add(std::string(prefix) + a.name, a.value);
+  else p.add(std::string(prefix) + a.name, format_double(a.value) + " " + a.unit);
 }
 
 void add_system_line(const SystemInfo& info, Provenance& p) {

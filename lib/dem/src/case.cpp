@@ -8,6 +8,7 @@
 
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/number.hpp"
+#include "tapdyn/core/units.hpp"
 
 namespace tapdyn::dem {
 
@@ -29,6 +30,11 @@ std::string key_list() {
   throw InvalidArgument("unknown case key '" + std::string(key) + "'" + where + "; valid keys: " + key_list());
 }
 
+std::string unit_or_pure(const char* doc) {
+  const std::string_view u = unit_in_text(doc);
+  return u.empty() ? std::string("a pure number") : std::string(u);
+}
+
 bool parse_bool(std::string_view text, std::string_view what) {
   if (text == "true" || text == "1") return true;
   if (text == "false" || text == "0") return false;
@@ -38,14 +44,16 @@ bool parse_bool(std::string_view text, std::string_view what) {
 // Sets a field from a TOML node; returns false if the key is unknown.
 bool set_from_node(DemCase& c, std::string_view key, const toml::node& node, const std::string& file) {
   bool found = false;
-  visit_fields(c, [&](std::string_view name, auto& ref, const char*) {
+  visit_fields(c, [&](std::string_view name, auto& ref, const char* doc) {
     if (name != key) return;
     found = true;
     using T = std::remove_reference_t<decltype(ref)>;
     const std::string what = "case key '" + std::string(key) + "' in " + file;
     if constexpr (std::is_same_v<T, double>) {
+      // A number in the key's documented unit, or a string with an explicit unit ("1.5 mm").
       if (auto d = node.value<double>(); d && (node.is_floating_point() || node.is_integer())) ref = *d;
-      else throw InvalidArgument(what + " must be a number");
+      else if (auto text = node.as_string()) ref = parse_in_unit(text->get(), unit_in_text(doc), what);
+      else throw InvalidArgument(what + " must be a number (in " + unit_or_pure(doc) + "), or a string with a unit");
       if (!std::isfinite(ref)) throw InvalidArgument(what + " must be finite");
     } else if constexpr (std::is_same_v<T, long long>) {
       if (auto i = node.as_integer()) ref = i->get();
@@ -88,12 +96,12 @@ void apply_setting(DemCase& c, std::string_view assignment) {
     throw InvalidArgument("--set '" + std::string(assignment) + "'; expected KEY=VALUE");
   const std::string_view key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
   bool found = false;
-  visit_fields(c, [&](std::string_view name, auto& ref, const char*) {
+  visit_fields(c, [&](std::string_view name, auto& ref, const char* doc) {
     if (name != key) return;
     found = true;
     using T = std::remove_reference_t<decltype(ref)>;
     const std::string what = "--set " + std::string(key);
-    if constexpr (std::is_same_v<T, double>) ref = parse_double(text, what);
+    if constexpr (std::is_same_v<T, double>) ref = parse_in_unit(text, unit_in_text(doc), what);
     else if constexpr (std::is_same_v<T, long long>) ref = parse_integer(text, what);
     else if constexpr (std::is_same_v<T, bool>) ref = parse_bool(text, what);
     else ref = std::string(text);

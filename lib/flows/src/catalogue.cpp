@@ -107,12 +107,12 @@ AnyFlow make_flow(std::string_view name, std::span<const Assignment> sets) {
     if (p == nullptr)
       throw InvalidArgument("unknown parameter '" + a.name + "' of system " + entry.name +
                             "; known: " + (entry.parameters.empty() ? "none" : entry.parameter_names()));
-    entry.check_value(*p, a.value);
+    (void)entry.bound_value(*p, a);
   }
   std::visit([&](auto& ff) {
     std::decay_t<decltype(ff)>::visit_parameters(ff, [&](const ParameterSpec& spec, double& field) {
       for (const auto& a : sets)
-        if (a.name == spec.name) field = a.value;
+        if (a.name == spec.name) field = entry.bound_value(*entry.find_parameter(a.name), a);
     });
   }, f);
   return f;

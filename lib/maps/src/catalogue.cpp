@@ -134,8 +134,7 @@ AnyMap make_map(std::string_view name, std::span<const Assignment> sets) {
         M::visit_physical(tp, [&](const ParameterSpec& spec, double& field) {
           for (const auto& a : sets)
             if (a.name == spec.name) {
-              entry.check_value(*find_in(entry.physical, a.name), a.value);
-              field = a.value;
+              field = entry.bound_value(*find_in(entry.physical, a.name), a);
             }
         });
         mm = M::from_physical(tp);
@@ -148,8 +147,7 @@ AnyMap make_map(std::string_view name, std::span<const Assignment> sets) {
     M::visit_parameters(mm, [&](const ParameterSpec& spec, double& field) {
       for (const auto& a : sets)
         if (a.name == spec.name) {
-          entry.check_value(*find_in(entry.parameters, a.name), a.value);
-          field = a.value;
+          field = entry.bound_value(*find_in(entry.parameters, a.name), a);
         }
     });
     // Constraints between parameters (e.g. the tapped ball's T_s >= tau_s), where a map has them.

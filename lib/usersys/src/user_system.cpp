@@ -2,6 +2,7 @@
 #include "tapdyn/usersys/user_system.hpp"
 
 #include "tapdyn/core/number.hpp"
+#include "tapdyn/core/units.hpp"
 
 namespace tapdyn::usersys {
 
@@ -48,7 +49,8 @@ void UserSystemBase::set(std::span<const Assignment> sets) {
       throw InvalidArgument("unknown parameter '" + s.name + "' of " + spec().name + "; known: " +
                             (known.empty() ? "(none)" : known));
     }
-    p[static_cast<std::size_t>(i)] = s.value;
+    const auto& q = spec().parameters[static_cast<std::size_t>(i)];
+    p[static_cast<std::size_t>(i)] = convert_unit(s.value, s.unit, q.units, spec().name + " parameter " + q.name);
   }
   check_parameters(spec(), p);
   p_ = std::move(p);

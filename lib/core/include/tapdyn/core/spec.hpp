@@ -8,13 +8,17 @@
 
 namespace tapdyn {
 
-/// One `NAME=VALUE` assignment.
+/// One `NAME=VALUE` assignment. VALUE may carry a unit ("a=0.15cm", core/units.hpp); it is
+/// converted to the parameter's declared unit where the assignment is bound to a system
+/// (SystemInfo::bound_value). `unit` is "" for a bare number (taken in the declared unit).
 struct Assignment {
   std::string name;
   double value = 0.0;
+  std::string unit;
 };
 
-/// Parses "NAME=VALUE" (VALUE a finite number). `what` names the flag in messages.
+/// Parses "NAME=VALUE[UNIT]" (VALUE a finite number, UNIT one of core/units.hpp's).
+/// `what` names the flag in messages.
 Assignment parse_assignment(std::string_view text, std::string_view what);
 
 /// Grid spacing of a parameter range.

@@ -99,6 +99,9 @@ struct SystemInfo {
   std::string parameter_names() const;
   /// Throws InvalidArgument "<system> parameter <p> = <v>; must be in <interval> (<help>)".
   void check_value(const ParameterInfo& p, double v) const;
+  /// The value of assignment `a` to parameter `p` in p's declared unit (a unit written with the
+  /// value is converted, one of another dimension refused: core/units.hpp), checked by check_value.
+  double bound_value(const ParameterInfo& p, const Assignment& a) const;
   /// The one initial-condition check: throws InvalidArgument "<what> has N value(s); system
   /// <name> needs D (x,y,…)" unless `ic` has one value per state variable, each finite.
   void check_ic(std::span<const double> ic, std::string_view what = "initial condition") const;
@@ -106,6 +109,8 @@ struct SystemInfo {
 
 /// Adds the provenance line "system = …" for `info` (maps: "name (source)", others: name).
 void add_system_line(const SystemInfo& info, Provenance& p);
+/// Adds the provenance line "<prefix><name> = <value>[ <unit>]" of an assignment as typed.
+void add_assignment_line(const Assignment& a, Provenance& p, std::string_view prefix = "set ");
 
 /// The registry of every system, in registration order within each kind. Built-in systems
 /// register when their module's catalogue is first used; run-time systems (files) register
