@@ -107,10 +107,8 @@ Quantity parse_quantity(std::string_view text, std::string_view what) {
     return Quantity{parse_double(text, what), {}};  // bare number (or its one-line error)
   }
   const double value = parse_double(body.substr(0, static_cast<std::size_t>(ptr - body.data())), what);
-  if (!find_unit(rest)) {
-    throw InvalidArgument(std::string(what) + " = '" + std::string(text) + "': unknown unit '" + std::string(rest) +
-                          "'; known units: " + known_units());
-  }
+  // An unknown unit is refused where it is converted (convert_unit): a system's own scaled unit
+  // ("rad/time") is accepted there when it is exactly the declared one.
   return Quantity{value, std::string(rest)};
 }
 

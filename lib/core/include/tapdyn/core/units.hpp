@@ -24,7 +24,7 @@ struct Quantity {
 };
 
 /// Parses "NUMBER" or "NUMBER UNIT" (space optional): the number as parse_double (finite), the
-/// unit one of the known units (known_units()). Throws InvalidArgument naming `what`.
+/// unit the word after it (checked by convert_unit). Throws InvalidArgument naming `what`.
 Quantity parse_quantity(std::string_view text, std::string_view what);
 
 /// `value`, given in unit `from` ("" or equal to `to`: already in `to`), expressed in unit `to`.
