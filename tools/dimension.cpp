@@ -7,6 +7,7 @@
 #include "subcommands.hpp"
 #include "tapdyn/analysis/correlation_dimension.hpp"
 #include "tapdyn/core/error.hpp"
+#include "tapdyn/core/memory.hpp"
 #include "tapdyn/core/table.hpp"
 #include "tapdyn/maps/catalogue.hpp"
 #include "tapdyn/app/dimension.hpp"
@@ -60,6 +61,10 @@ cli::Subcommand add_dimension(CLI::App& app) {
             std::unique_ptr<AtomicFile> out;
             Status source_status = Status::ok;
             std::string source_message;
+            const auto check_memory = [&](std::size_t dim) {
+              require_memory(app::dimension_memory(f->points, static_cast<int>(dim)),
+                             "--points = " + std::to_string(f->points));
+            };
             const auto open_outputs = [&] {
               cli::check_outputs(f->sys, {}, true, {{f->input, "--input"}});
               out = std::make_unique<AtomicFile>(f->sys.output);
@@ -79,6 +84,7 @@ cli::Subcommand add_dimension(CLI::App& app) {
               if (ics.size() > 1) throw InvalidArgument("--ic: give one initial condition");
               const std::vector<double> ic = ics.empty() ? e.default_ic : ics.front();
               e.check_ic(ic, "--ic");
+              check_memory(e.variables.size());
               open_outputs();
               const auto run = flows::run_section(flow, Eigen::Map<const Eigen::VectorXd>(ic.data(), static_cast<Eigen::Index>(ic.size())), req);
               source_status = run.status;
@@ -101,6 +107,7 @@ cli::Subcommand add_dimension(CLI::App& app) {
               oo.transient = f->transient;
               oo.record = f->points;
               oo.max_period = 1;
+              check_memory(maps::find_map(spec.system).variables.size());
               open_outputs();
               auto runs = app::orbit_runs(spec, oo);
               source_status = runs.front().status;

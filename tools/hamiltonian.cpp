@@ -5,28 +5,45 @@
 
 #include "hamiltonian_flags.hpp"
 #include "subcommands.hpp"
+#include "tapdyn/core/error.hpp"
+#include "tapdyn/core/number.hpp"
 
 namespace tapdyn::tools {
 
 cli::Subcommand add_hamiltonian(CLI::App& app) {
-  auto f = std::make_shared<HamiltonianFlags>();
+  struct Flags : HamiltonianFlags {
+    double max_drift = 1e-3;
+  };
+  auto f = std::make_shared<Flags>();
   auto* sub = app.add_subcommand("hamiltonian", "Integrate a Hamiltonian particle system with a structure-preserving scheme");
   sub->footer("Example: tapdyn hamiltonian --system vortices --scheme gauss4 --config collapse --dt 1e-3 --steps 1000 -o run.tsv\n"
               "Writes t, H, the impulses and the state every --record-every steps. Exit 1 if the run fails\n"
               "(coincident particles, a solver that does not converge); the file then holds the steps before it.\n" + scheme_help());
   add_hamiltonian_flags(*sub, *f);
+  cli::bind_option(*sub, "max_drift", f->max_drift,
+                   "largest relative error of a conserved invariant (H, impulses) for status ok; beyond it the run "
+                   "reports the drift and exits 1 (the trajectory is still written)");
   cli::add_output_flags(*sub, f->out, "trajectory file");
   return {sub, [f, sub]() {
             note_given(*sub, *f);
+            if (!(f->max_drift > 0.0)) throw InvalidArgument("--max-drift = " + format_double(f->max_drift) + "; must be > 0");
             const auto config = hamiltonian::resolve(f->run);
             cli::check_outputs(f->out, {}, true, {{f->run.case_file, "--case"}});
             AtomicFile out(f->out.output);
             const auto result = hamiltonian::run(config);
-            hamiltonian::write_trajectory(result, Provenance{"hamiltonian", cli::command_line(), {}, {}}, out);
+            // The invariants the run measures are a verdict on it, as in `invariants`.
+            const std::string drift = hamiltonian::drift_message(result, f->max_drift);
+            Provenance prov{"hamiltonian", cli::command_line(), {}, {}};
+            prov.add("invariant drift", drift.empty() ? "within --max-drift = " + format_double(f->max_drift) : drift);
+            hamiltonian::write_trajectory(result, prov, out);
             out.commit();
             if (!out.is_stdout()) cli::inform("hamiltonian", "wrote " + f->out.output);
             if (result.result.status != Status::ok) {
               cli::inform("hamiltonian", std::string(to_string(result.result.status)) + ": " + result.result.message);
+              return cli::exit_failure;
+            }
+            if (!drift.empty()) {
+              cli::inform("hamiltonian", "invariant_drift: " + drift);
               return cli::exit_failure;
             }
             if (!f->out.plot.empty()) {

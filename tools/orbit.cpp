@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "subcommands.hpp"
+#include "tapdyn/core/memory.hpp"
 #include "tapdyn/maps/catalogue.hpp"
 #include "tapdyn/app/plots.hpp"
 #include "tapdyn/app/runs.hpp"
@@ -27,6 +28,9 @@ cli::Subcommand add_orbit(CLI::App& app) {
             analysis::validate(f->opt);
             cli::check_outputs(f->sys);
             const auto& entry = maps::find_map(spec.system);
+            require_memory(app::orbit_memory(static_cast<long long>(app::effective_ics(spec).size()), f->opt.record,
+                                             static_cast<int>(entry.variables.size())),
+                           "--record = " + std::to_string(f->opt.record));
             AtomicFile out(f->sys.output);
             const auto runs = app::orbit_runs(spec, f->opt);
             app::write_orbit_table(spec, f->opt, runs, Provenance{"orbit", cli::command_line(), {}, {}}, out);

@@ -27,7 +27,9 @@ cli::Subcommand add_scan2d(CLI::App& app) {
   cli::bind_option(*sub, "lyapunov_iterations", f->config.lyap.iterations, "iterations of the exponent, from the orbit's end");
   cli::bind_option(*sub, "lyapunov_transient", f->config.lyap.transient, "tangent-vector alignment before averaging");
   sub->add_option("--shard", f->shard, "compute only slice K of N (join with 'tapdyn merge')")->default_str("1/1")->type_name("K/N");
-  sub->add_option("--status", f->status, "also write every cell's status, period and iterations (not merged by 'tapdyn merge')")->type_name("FILE");
+  sub->add_option("--status", f->status, "also write every cell's status, period and iterations (not merged by 'tapdyn merge')")
+      ->type_name("FILE")
+      ->check(cli::file_name_check());
   sub->add_flag("--resume", f->config.dist.resume,
                 "complete an interrupted MPI (or --resume) run from its checkpoint OUTPUT.chunks (docs/scaling.md)");
   cli::add_output_flags(*sub, f->sys, "scan file");

@@ -150,7 +150,8 @@ cli::Subcommand add_sweep(CLI::App& app) {
   sub->add_flag("--resume", f->config.dist.resume,
                 "complete an interrupted MPI (or --resume) run from its checkpoint OUTPUT.chunks (docs/scaling.md)");
   sub->add_option("--orbits", f->orbits, "also write the per-orbit table (status, period, iterations)")
-      ->type_name("FILE");
+      ->type_name("FILE")
+      ->check(cli::file_name_check());
   sub->add_option("--plot-var", f->plot_var, "variable drawn by --plot (default: the system's usual one)");
   sub->add_option("--case", f->case_file, "--system dem-column: the DEM case file (TOML; units cm, g, s; "
                   "--set KEY=VALUE overrides its keys, --param sweeps a real-valued key)")->type_name("FILE");

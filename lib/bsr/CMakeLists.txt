@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
 tapdyn_add_module(bsr
-  SOURCES src/bsr.cpp src/output.cpp src/compare.cpp src/lagrangian.cpp src/lagrangian_closures.cpp
+  SOURCES src/bsr.cpp src/output.cpp src/budget.cpp src/compare.cpp src/lagrangian.cpp src/lagrangian_closures.cpp
   PUBLIC tapdyn::core tapdyn::dem
   PRIVATE GSL::gsl)

@@ -3,7 +3,7 @@ configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/tapdyn/core/ve
 
 tapdyn_add_module(core
   SOURCES src/status.cpp src/number.cpp src/spec.cpp src/table.cpp src/progress.cpp src/gnuplot.cpp
-          src/cli.cpp src/placement.cpp src/floor.cpp src/system.cpp src/runtime_system.cpp src/root.cpp
+          src/cli.cpp src/memory.cpp src/placement.cpp src/floor.cpp src/system.cpp src/runtime_system.cpp src/root.cpp
   PUBLIC Eigen3::Eigen CLI11::CLI11
   PRIVATE GSL::gsl)
 target_include_directories(tapdyn_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>)

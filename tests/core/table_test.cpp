@@ -149,3 +149,27 @@ TEST_CASE("two outputs, or an output and an input, that are one file are refused
   CHECK_NOTHROW(check_distinct_paths({{a, "-o"}, {b, "--plot"}, {"-", "x"}, {"", "y"}}, {{"-", "z"}}));
   fs::remove_all(d);
 }
+
+TEST_CASE("AtomicFile: a non-finite value in a data row is a numerical failure, and nothing is written", "[unit]") {
+  const fs::path dir = fs::temp_directory_path() / ("tapdyn_nonfinite_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string path = (dir / "t.dat").string();
+  for (const char* row : {"1 nan 2\n", "1 -inf\n", "INF 3\n", "2 -nan(0x8000)\n", "0 1 Infinity"}) {
+    CAPTURE(row);
+    AtomicFile f(path);
+    f.write("# provenance: nan and inf in comments are text\n# a b\n0 1 2\n");
+    // A row split across two writes is still one row.
+    const std::string r(row);
+    CHECK_THROWS_AS((f.write(r.substr(0, 3)), f.write(r.substr(3)), f.commit()), NumericalFailure);
+    CHECK_FALSE(fs::exists(path));
+    CHECK(fs::is_empty(dir));  // no temporary either
+  }
+  {
+    // Status words and numbers that merely contain the letters are results.
+    AtomicFile f(path);
+    f.write("# a status\n1 non_finite 2.5e-300 -1e+308\n2 info nano 0x1p-3 inflow\n");
+    f.commit();
+  }
+  CHECK(fs::exists(path));
+  fs::remove_all(dir);
+}

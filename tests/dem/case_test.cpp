@@ -54,15 +54,15 @@ TEST_CASE("case files: unknown keys and wrong types are rejected, listing the va
   TempDir d("dem_case");
   const std::string path = d.file("c.toml");
   {
-    std::ofstream(path) << "n_spheres = 5\ndiamter = 0.2\n";
+    std::ofstream(path) << "kind = \"dem\"\nn_spheres = 5\ndiamter = 0.2\n";
   }
-  CHECK_THROWS_WITH(load_case(path), Contains("unknown case key 'diamter'") && Contains("valid keys: title, n_spheres"));
+  CHECK_THROWS_WITH(load_case(path), Contains("unknown case key 'diamter'") && Contains("valid keys: kind, title, n_spheres"));
   {
-    std::ofstream(path) << "n_spheres = 5.5\n";
+    std::ofstream(path) << "kind = \"dem\"\nn_spheres = 5.5\n";
   }
   CHECK_THROWS_WITH(load_case(path), Contains("'n_spheres'") && Contains("integer"));
   {
-    std::ofstream(path) << "k1 = \"stiff\"\n";
+    std::ofstream(path) << "kind = \"dem\"\nk1 = \"stiff\"\n";
   }
   CHECK_THROWS_WITH(load_case(path), Contains("'k1'") && Contains("number"));
   {

@@ -17,7 +17,7 @@ namespace {
 std::string write_case(const TempDir& d, const std::string& name, const std::string& extra) {
   const std::string path = d.file(name);
   std::ofstream f(path);
-  f << "system = \"bec\"\nscheme = \"pair\"\n" << extra << "\ngamma = [1.0, -1.0]\nx = [0.3, -0.3]\ny = [0.1, 0.1]\n";
+  f << "kind = \"hamiltonian\"\nsystem = \"bec\"\nscheme = \"pair\"\n" << extra << "\ngamma = [1.0, -1.0]\nx = [0.3, -0.3]\ny = [0.1, 0.1]\n";
   return path;
 }
 }  // namespace
@@ -52,14 +52,14 @@ TEST_CASE("case file: a value of the wrong type or range names the file, line, k
   {
     // `system = 3` used to run vortices.
     const std::string path = d.file("system.toml");
-    std::ofstream(path) << "system = 3\n";
+    std::ofstream(path) << "kind = \"hamiltonian\"\nsystem = 3\n";
     CHECK_THROWS_WITH(read_case_file(path), Contains("line 1: key 'system' = 3; must be a string"));
-    std::ofstream(path) << "system = \"fluid\"\n";
+    std::ofstream(path) << "kind = \"hamiltonian\"\nsystem = \"fluid\"\n";
     CHECK_THROWS_WITH(read_case_file(path), Contains("key 'system' = \"fluid\"; must be vortices, magnets or bec"));
   }
   {
     const std::string path = d.file("array.toml");
-    std::ofstream(path) << "gamma = [1.0, \"2\"]\n";
+    std::ofstream(path) << "kind = \"hamiltonian\"\ngamma = [1.0, \"2\"]\nx = [0.0, 1.0]\n";
     CHECK_THROWS_WITH(read_case_file(path), Contains("key 'gamma' holds \"2\"; must hold finite numbers only"));
   }
   CHECK_THROWS_AS(read_case_file(d.path.string()), tapdyn::IoError);  // a directory is not a case file

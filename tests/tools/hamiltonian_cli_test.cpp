@@ -30,7 +30,7 @@ TEST_CASE("hamiltonian: bad input is one line, exit 2, no file", "[unit]") {
   const std::string bad_case = d.file("bad.toml");
   {
     std::ofstream f(bad_case);
-    f << "system = \"vortices\"\ngamma = [1.0, 1.0]\nx = [0.0, 0.0]\ny = [1.0, 1.0]\n";
+    f << "kind = \"hamiltonian\"\nsystem = \"vortices\"\ngamma = [1.0, 1.0]\nx = [0.0, 0.0]\ny = [1.0, 1.0]\n";
   }
   struct Case {
     std::string args, says;
@@ -163,7 +163,7 @@ TEST_CASE("a failing run exits 1, names the step and writes no NaN", "[unit]") {
   const std::string out = d.file("run.tsv"), pair = d.file("pair.toml");
   {
     std::ofstream f(pair);
-    f << "system = \"vortices\"\ngamma = [1.0, 1.0]\nx = [0.0, 0.01]\ny = [0.0, 0.0]\n";
+    f << "kind = \"hamiltonian\"\nsystem = \"vortices\"\ngamma = [1.0, 1.0]\nx = [0.0, 0.01]\ny = [0.0, 0.0]\n";
   }
   // Rotation rate 2/0.01² = 2e4: a Gauss step of dt = 1 cannot contract.
   const auto r = run_tapdyn("hamiltonian --case '" + pair + "' --scheme gauss4 --dt 1 --steps 3 -o '" + out + "'");

@@ -42,6 +42,10 @@ void validate(const CorrelationDimensionOptions& o) {
   if (!(o.r_min_fraction > 0.0)) fail("r_min_fraction", o.r_min_fraction, "> 0");
   if (!(o.r_max_fraction > o.r_min_fraction && o.r_max_fraction <= 1.0))
     fail("r_max_fraction", o.r_max_fraction, "in (r_min_fraction, 1]");
+  // The radii are r_min·(r_max/r_min)^(i/(radii-1)): the ratio must be finite (1e-320 overflowed
+  // it and gave r = inf rows) and r_min a normal number (not subnormal: its log loses digits).
+  if (!(o.r_min_fraction >= 1e-300))
+    fail("r_min_fraction", o.r_min_fraction, ">= 1e-300 (r_max_fraction / r_min_fraction must be finite)");
   if (o.theiler < 0) fail("theiler", static_cast<double>(o.theiler), ">= 0");
   if (o.fit_points < 3 || o.fit_points > o.radii) fail("fit_points", o.fit_points, "in [3, radii]");
   if (o.min_pairs < 1) fail("min_pairs", static_cast<double>(o.min_pairs), ">= 1");

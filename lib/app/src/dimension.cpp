@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "tapdyn/app/dimension.hpp"
 
+#include "tapdyn/core/memory.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -86,6 +88,12 @@ std::vector<Eigen::VectorXd> read_points(const std::string& path, const std::str
     pts.push_back(p);
   }
   return pts;
+}
+
+double dimension_memory(long long points, int dim) {
+  const double n = static_cast<double>(points), d = static_cast<double>(dim);
+  const double vec = vector_bytes(n, static_cast<double>(sizeof(Eigen::VectorXd))) + heap_blocks_bytes(n, 8.0 * d);
+  return vector_bytes(n, 8.0 * d) + 2.0 * vec + vector_bytes(n, 24.0) + vector_bytes(n, 64.0);
 }
 
 void write_dimension_table(const analysis::CorrelationDimensionResult& r,

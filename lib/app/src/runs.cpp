@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "tapdyn/core/error.hpp"
+#include "tapdyn/core/memory.hpp"
 #include "tapdyn/core/number.hpp"
 #include "tapdyn/maps/catalogue.hpp"
 #include "common.hpp"
@@ -50,6 +51,14 @@ std::vector<analysis::LyapunovResult> lyapunov_runs(const RunSpec& s, const anal
         m));
   }
   return out;
+}
+
+double orbit_memory(long long n_ics, long long record, int dim) {
+  const double n = static_cast<double>(record), d = static_cast<double>(dim), ics = static_cast<double>(n_ics);
+  const double analysis = vector_bytes(n, 8.0 * d);                                          // one ic at a time
+  const double copies = ics * (vector_bytes(n, static_cast<double>(sizeof(Eigen::VectorXd))) + heap_blocks_bytes(n, 8.0 * d));
+  const double text = 2.0 * ics * n * row_text_bytes(d + 2.0);
+  return analysis + copies + text;
 }
 
 std::vector<OrbitRun> orbit_runs(const RunSpec& s, const analysis::OrbitOptions& o) {

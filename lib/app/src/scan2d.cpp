@@ -4,6 +4,9 @@
 #include <cmath>
 
 #include "map_runs.hpp"
+#include "ordered_parallel.hpp"
+#include "tapdyn/app/runs.hpp"
+#include "tapdyn/core/memory.hpp"
 
 namespace tapdyn::app {
 
@@ -19,6 +22,13 @@ void validate(const ScanConfig& c) {
   if (c.threads < 0) throw InvalidArgument("threads = " + std::to_string(c.threads) + "; must be >= 0 (0: all cores)");
   const long long size = c.param.count * c.param2.count;
   if (c.shard.count > size) throw InvalidArgument("--shard: more shards than grid cells");
+  // Each thread holds one orbit of --record points at a time; the rows in flight are a few
+  // short lines per grid value (ordered_parallel's window).
+  const double dim = static_cast<double>(entry.variables.size());
+  const double window = std::max(128.0, 32.0 * nthreads(c.threads));
+  require_memory(nthreads(c.threads) * vector_bytes(static_cast<double>(c.orbit.record), 8.0 * dim) +
+                     window * 2.0 * row_text_bytes(dim + 6.0),
+                 "--record = " + std::to_string(c.orbit.record));
 }
 
 std::vector<std::string> scan_columns(const ScanConfig& c) {

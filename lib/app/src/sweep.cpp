@@ -4,6 +4,9 @@
 #include <cmath>
 
 #include "map_runs.hpp"
+#include "ordered_parallel.hpp"
+#include "tapdyn/app/runs.hpp"
+#include "tapdyn/core/memory.hpp"
 
 namespace tapdyn::app {
 
@@ -184,6 +187,14 @@ void validate(const SweepConfig& c) {
     throw InvalidArgument("--shard " + std::to_string(c.shard.index) + "/" + std::to_string(c.shard.count) +
                           ": more shards than grid values (" + std::to_string(c.param.count) + ")");
   }
+  // In flight: each thread's orbit of --record points, and the rows of every grid value of
+  // ordered_parallel's window (or of every initial condition of one value, --warm-start) as text.
+  const double dim = static_cast<double>(entry.variables.size()), record = static_cast<double>(c.orbit.record);
+  const double ics = static_cast<double>(std::max<std::size_t>(c.ics.size(), 1)) + c.random_ics;
+  const int nt = nthreads(c.threads);
+  const double window = std::max(128.0, 32.0 * nt);
+  require_memory(nt * vector_bytes(record, 8.0 * dim) + window * ics * record * row_text_bytes(dim + 4.0),
+                 "--record = " + std::to_string(c.orbit.record));
 }
 
 std::vector<std::string> sweep_columns(const SweepConfig& c) {

@@ -3,13 +3,20 @@
 
 #include <cmath>
 
+#include "tapdyn/bsr/budget.hpp"
 #include "tapdyn/core/error.hpp"
+#include "tapdyn/core/memory.hpp"
 #include "tapdyn/core/number.hpp"
 
 namespace tapdyn::bsr {
 
 CaseSetup build(const dem::DemCase& c, const CaseOptions& o) {
-  const dem::DemSetup d = dem::build(c);  // the DEM's validation of every key
+  require_memory(memory_estimate(c, o), "--height = " + format_double(o.height) + " cm, --cells-per-radius = " +
+                                            std::to_string(o.cells_per_radius) + " (" + format_double(grid_cells(c, o)) +
+                                            " cells) and " + dem::size_keys(c));
+  dem::DemCase checked = c;  // the DEM's validation of every key, not its memory: no DEM run here
+  checked.write_trajectories = checked.write_com = checked.write_energy = false;
+  const dem::DemSetup d = dem::build(checked);
   if (c.initial_gap != 0.0)
     throw InvalidArgument("initial_gap = " + format_double(c.initial_gap) +
                           "; the BSR model starts from a packed column at rest: must be 0");
@@ -54,6 +61,7 @@ CaseSetup build(const dem::DemCase& c, const CaseOptions& o) {
     lagrangian::validate(l);
     p.m0 = l.m0;
     s.linitial = lagrangian::initial_state(l);
+    require_work(c, lagrangian::time_step(l, s.linitial, s.options.courant), lagrangian::RunOptions{}.max_steps);
     if (o.closure == lagrangian::Closure::kernel && o.relax) {
       s.lrelax = lagrangian::relax(l, s.linitial);
       if (s.lrelax.status == Status::non_finite)
@@ -63,6 +71,7 @@ CaseSetup build(const dem::DemCase& c, const CaseOptions& o) {
     return s;
   }
   s.initial = initial_state(p, c.n_spheres);
+  require_work(c, max_time_step(s.initial, p, s.options.courant), s.options.max_steps);
   if (o.relax) {
     s.relaxation = relax_column(p, s.initial, RelaxOptions{});
     if (s.relaxation.status == Status::non_finite)

@@ -6,10 +6,12 @@
 #include <cstdio>
 #include <iostream>
 #include <new>
+#include <regex>
 #include <stdexcept>
 
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/gnuplot.hpp"
+#include "tapdyn/core/memory.hpp"
 #include "tapdyn/core/table.hpp"
 
 namespace tapdyn::cli {
@@ -28,6 +30,16 @@ std::string default_text(const T& v) {
 }  // namespace
 
 const std::string& command_line() { return g_command_line; }
+
+void add_memory_flag(CLI::App& app) {
+  if (app.get_option_no_throw("--max-memory") != nullptr) return;
+  app.add_option_function<std::string>(
+         "--max-memory", [](const std::string& text) { set_memory_limit(parse_bytes(text, "--max-memory")); },
+         "memory the run may use, in bytes with an optional K, M, G or T suffix (powers of 1024), e.g. 8G; "
+         "default: MemAvailable of /proc/meminfo (or ulimit -v if lower). A run whose estimate exceeds it is "
+         "refused before it starts")
+      ->type_name("BYTES");
+}
 
 std::string flag_name(std::string_view field) {
   std::string f = "--";
@@ -71,9 +83,42 @@ void bind_option(CLI::App& app, std::string_view field, bool& ref, const std::st
   app.add_flag(flag_name(field), ref, help);
 }
 
+const CLI::Validator& file_name_check() {
+  static const CLI::Validator v(
+      [](std::string& value) -> std::string {
+        return value.empty() ? std::string("an empty file name; give a file name, or leave the flag out") : std::string();
+      },
+      "", "non-empty file name");
+  return v;
+}
+
+std::string name_flags(const std::string& message, const CLI::App& app) {
+  // Library messages name option fields as Type::field (the library knows no flags); the flags
+  // are bound here, so this is where the field becomes what the user typed.
+  static const std::regex field(R"(\b[A-Z][A-Za-z0-9]*::([a-z][a-z0-9_]*)\b)");
+  // Solvers read by a case file (--case and --set KEY=VALUE) take their other fields from its keys.
+  const bool case_keys = app.get_option_no_throw("--case") != nullptr && app.get_option_no_throw("--set") != nullptr;
+  std::string out;
+  auto begin = message.cbegin();
+  for (std::sregex_iterator it(message.begin(), message.end(), field), end; it != end; ++it) {
+    const std::smatch& m = *it;
+    out.append(begin, m[0].first);
+    const std::string flag = flag_name(m[1].str());
+    if (app.get_option_no_throw(flag) != nullptr) out += flag;
+    else if (case_keys && m[1].str() != "max_steps") out += "case key '" + m[1].str() + "'";  // set from the case file or --set
+    else out += m[0].str();
+    begin = m[0].second;
+  }
+  out.append(begin, message.cend());
+  return out;
+}
+
 int run_main(CLI::App& app, std::vector<Subcommand>& subs, int argc, char** argv) {
   g_command_line = shell_join(argc, argv);
   const std::string prog = "tapdyn";
+  // Every subcommand takes --max-memory: the limit of the memory estimate each run checks
+  // before it starts (core/memory.hpp).
+  for (auto& s : subs) add_memory_flag(*s.app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -114,13 +159,13 @@ int run_main(CLI::App& app, std::vector<Subcommand>& subs, int argc, char** argv
                            "(reduce the counts: --record, --points, --crossings, cells, spheres)\n";
       return exit_failure;
     } catch (const InvalidArgument& e) {
-      std::cerr << name << ": error: " << e.what() << "\n";
+      std::cerr << name << ": error: " << name_flags(e.what(), *s.app) << "\n";
       return exit_usage;
     } catch (const IoError& e) {
-      std::cerr << name << ": error: " << e.what() << "\n";
+      std::cerr << name << ": error: " << name_flags(e.what(), *s.app) << "\n";
       return exit_usage;
     } catch (const Error& e) {
-      std::cerr << name << ": error: " << e.what() << "\n";
+      std::cerr << name << ": error: " << name_flags(e.what(), *s.app) << "\n";
       return exit_failure;
     }
   }
@@ -169,8 +214,13 @@ void add_system_flags(CLI::App& app, SystemFlags& f, bool required) {
 }
 
 void add_output_flags(CLI::App& app, SystemFlags& f, const std::string& what) {
-  app.add_option("-o,--output", f.output, what + " ('-' for stdout)")->default_str("-")->type_name("FILE");
-  app.add_option("--plot", f.plot, "also draw a PNG picture (gnuplot, pngcairo)")->type_name("FILE.png");
+  app.add_option("-o,--output", f.output, what + " ('-' for stdout)")
+      ->default_str("-")
+      ->type_name("FILE")
+      ->check(file_name_check());
+  app.add_option("--plot", f.plot, "also draw a PNG picture (gnuplot, pngcairo)")
+      ->type_name("FILE.png")
+      ->check(file_name_check());
 }
 
 void add_thread_flag(CLI::App& app, SystemFlags& f) {

@@ -8,7 +8,9 @@
 #include <signal.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <atomic>
 #include <cerrno>
 #include <csignal>
@@ -238,8 +240,79 @@ void AtomicFile::finish_digest() {
   write(shard_check_line(digest_rows_ + (line_has_text_ ? 1 : 0), digest_hash_));
 }
 
+namespace {
+/// nan, inf, infinity, nan(...) with an optional sign, already in lower case.
+bool non_finite_token(std::string_view t) {
+  if (!t.empty() && (t.front() == '-' || t.front() == '+')) t.remove_prefix(1);
+  return t == "nan" || t == "inf" || t == "infinity" || t.starts_with("nan(");
+}
+}  // namespace
+
+void AtomicFile::check_finite(std::string_view bytes) {
+  constexpr std::size_t longest = 10;  // "-infinity" and "nan(" prefixes fit
+  const auto end_token = [&] {
+    if (!token_.empty() && non_finite_token(token_)) {
+      const std::string where = "row " + std::to_string(data_line_) + ", column " + std::to_string(column_) +
+                                " of " + (is_stdout() ? std::string("standard output") : "'" + path_ + "'");
+      const std::string value = token_;
+      discard();
+      throw NumericalFailure("a non-finite value (" + value + ") in " + where +
+                             ": a numerical failure, not a result; nothing written");
+    }
+    token_.clear();
+    token_long_ = false;
+  };
+  const char* p = bytes.data();
+  const char* const e = p + bytes.size();
+  // Fast path for the bulk of a data file: every non-finite spelling has an 'n', so whole lines
+  // without one (and no token pending from the previous chunk) need no scan, only a line count.
+  if (token_.empty() && !bytes.empty()) {
+    const std::size_t last_nl = bytes.rfind('\n');
+    if (last_nl != std::string_view::npos) {
+      const std::string_view lines = bytes.substr(0, last_nl + 1);
+      if (lines.find_first_of("nN") == std::string_view::npos) {
+        const auto newlines = static_cast<long long>(std::count(lines.begin(), lines.end(), '\n'));
+        data_line_ += newlines - (line_start_ ? 0 : 1);  // a line begun in the previous chunk was counted
+        line_start_ = true;
+        token_long_ = false;
+        p += last_nl + 1;
+      }
+    }
+  }
+  while (p < e) {
+    if (line_start_) {
+      line_start_ = false;
+      ++data_line_;
+      column_ = 0;
+      comment_line_ = *p == '#';
+    }
+    if (comment_line_) {  // provenance and headers: skip to the end of the line
+      const void* nl = std::memchr(p, '\n', static_cast<std::size_t>(e - p));
+      if (!nl) return;
+      p = static_cast<const char*>(nl) + 1;
+      line_start_ = true;
+      continue;
+    }
+    const char c = *p++;
+    if (c == '\n' || c == ' ' || c == '\t' || c == '\r') {
+      end_token();
+      if (c == '\n') line_start_ = true;
+      continue;
+    }
+    if (token_.empty() && !token_long_) ++column_;
+    if (token_long_) continue;
+    if (token_.size() == longest) {  // longer than any spelling but "nan(payload)": stop collecting
+      token_long_ = true;
+      if (!non_finite_token(token_)) token_.clear();
+      continue;
+    }
+    token_ += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+}
+
 void AtomicFile::write(std::string_view bytes) {
   TAPDYN_ASSERT(file_ != nullptr && !done_);
+  if (!discard_) check_finite(bytes);
   if (digest_) {
     digest_hash_ = fnv1a(bytes, digest_hash_);
     for (char c : bytes) {
@@ -282,6 +355,7 @@ bool replace(const std::string& tmp, const std::string& path) {
 
 void AtomicFile::commit() {
   if (done_) return;
+  if (!discard_) check_finite("\n");  // a last row without its newline
   done_ = true;
   if (discard_) {
     std::fclose(file_);
@@ -388,7 +462,10 @@ void check_output_directory(const std::string& dir) {
   if (ec) throw IoError("output directory '" + dir + "': " + ec.message());
   while (!fs::exists(probe, ec) && probe.has_parent_path() && probe != probe.parent_path()) probe = probe.parent_path();
   if (!fs::is_directory(probe, ec)) throw IoError("output directory '" + dir + "': '" + probe.string() + "' is not a directory");
-  check_writable((probe / ".tapdyn-probe").string(), "output directory");
+  if (::access(probe.c_str(), W_OK) != 0)
+    throw IoError("output directory '" + dir + "': " +
+                  (probe == fs::absolute(fs::path(dir), ec) ? std::string("it") : "'" + probe.string() + "'") +
+                  " is not writable (" + std::strerror(errno) + ")");
 }
 
 std::string table_header(const Provenance& p, const std::vector<std::string>& columns) {

@@ -2,11 +2,14 @@
 #include "tapdyn/dem/case.hpp"
 
 #include <cmath>
+#include <numbers>
+#include <filesystem>
 #include <fstream>
 #include <toml++/toml.h>
 #include <type_traits>
 
 #include "tapdyn/core/error.hpp"
+#include "tapdyn/core/memory.hpp"
 #include "tapdyn/core/number.hpp"
 
 namespace tapdyn::dem {
@@ -20,7 +23,7 @@ std::vector<std::string> case_keys() {
 
 namespace {
 std::string key_list() {
-  std::string s;
+  std::string s = "kind";
   for (const auto& k : case_keys()) s += (s.empty() ? "" : ", ") + k;
   return s;
 }
@@ -63,6 +66,7 @@ bool set_from_node(DemCase& c, std::string_view key, const toml::node& node, con
 }  // namespace
 
 DemCase load_case(const std::string& path) {
+  if (std::filesystem::is_directory(path)) throw IoError("cannot read case file '" + path + "': it is a directory");
   {
     std::ifstream probe(path);
     if (!probe) throw IoError("cannot read case file '" + path + "'");
@@ -75,10 +79,28 @@ DemCase load_case(const std::string& path) {
     throw InvalidArgument("case file '" + path + "' line " + std::to_string(b.line) + ": " +
                           std::string(e.description()));
   }
+  // A case file states its kind and the keys that define the physics: a truncated or empty file
+  // is an error naming what is missing, never a run of the defaults.
+  const toml::node* kind = table.get("kind");
+  if (kind == nullptr)
+    throw InvalidArgument("case file '" + path + "': no 'kind' key; a tapped-column case (dem, bsr, compare) starts with "
+                          "kind = \"dem\"");
+  const auto kind_text = kind->value<std::string>();
+  if (!kind_text || (*kind_text != "dem" && *kind_text != "bsr"))
+    throw InvalidArgument("case file '" + path + "' line " + std::to_string(kind->source().begin.line) +
+                          ": kind must be \"dem\" (or \"bsr\": the same tapped-column case) for dem, bsr and compare");
   DemCase c;
   for (const auto& [key, node] : table) {
+    if (key.str() == "kind") continue;
     if (!set_from_node(c, key.str(), node, path)) unknown_key(key.str(), " in " + path);
   }
+  std::vector<const char*> required{"n_spheres", "diameter", "density", "restitution", "floor"};
+  if (c.floor != "fixed") required.push_back("amplitude");
+  if (c.floor == "periodic" || c.floor == "vibration") required.push_back("frequency");
+  for (const char* key : required)
+    if (!table.contains(key))
+      throw InvalidArgument("case file '" + path + "': no '" + key + "' key; a column case must give n_spheres, diameter, "
+                            "density, restitution and floor (with amplitude, and frequency for periodic or vibration)");
   return c;
 }
 
@@ -107,11 +129,41 @@ void require(bool ok, const char* key, double value, const char* constraint) {
 }
 }  // namespace
 
+double output_times(const DemCase& c) {
+  return c.duration > 0.0 && c.output_interval > 0.0 ? c.duration / c.output_interval + 2.0 : 2.0;
+}
+
+double memory_estimate(const DemCase& c) {
+  const double n = static_cast<double>(c.n_spheres), records = output_times(c);
+  constexpr double text = 25.0;  // characters a number in a data file, at most (shortest round-trip form)
+  const double state = vector_bytes(n, 24.0 * 8.0);
+  const double trajectories = c.write_trajectories ? records * (1.0 + 2.0 * n) * (8.0 + text) : 0.0;
+  const double samples = c.write_com || c.write_energy ? records * (static_cast<double>(sizeof(Sample)) + 10.0 * text) : 0.0;
+  return state + trajectories + samples;
+}
+
+std::string size_keys(const DemCase& c) {
+  return "case keys n_spheres = " + std::to_string(c.n_spheres) + ", duration = " + format_double(c.duration) +
+         " s, output_interval = " + format_double(c.output_interval) + " s (" + format_double(std::floor(output_times(c))) +
+         " output times)";
+}
+
 DemSetup build(const DemCase& c) {
   if (c.n_spheres < 1) throw InvalidArgument("n_spheres = " + std::to_string(c.n_spheres) + "; must be >= 1");
+  require_memory(memory_estimate(c), size_keys(c));  // before the per-sphere arrays are allocated
   require(c.diameter > 0.0, "diameter", c.diameter, "must be > 0");
   require(c.density > 0.0, "density", c.density, "must be > 0 (sphere masses must be positive)");
   require(c.k1 > 0.0, "k1", c.k1, "must be > 0");
+  {
+    // The time-step rule divides by the contact time √(m/K1): a mass or stiffness that is not
+    // a finite positive number would give dt = 0 or inf, which the user never set.
+    const double mass = c.density * std::numbers::pi * c.diameter * c.diameter * c.diameter / 6.0;
+    const double contact = std::sqrt(mass / c.k1);  // the reduced mass m1 m2/(m1 + m2) needs m^2 finite too
+    if (!(std::isfinite(mass * mass) && mass * mass > 0.0 && std::isfinite(contact) && contact > 0.0))
+      throw InvalidArgument("density = " + format_double(c.density) + " g/cm^3, diameter = " + format_double(c.diameter) +
+                            " cm, k1 = " + format_double(c.k1) + " dyn/cm: the sphere mass " + format_double(mass) +
+                            " g: the contact time of the time-step rule needs m^2 and sqrt(m/k1) finite and > 0 (units cm, g, s)");
+  }
   require(c.restitution > 0.0 && c.restitution < 1.0, "restitution", c.restitution,
           "must be in (0, 1), i.e. K2 = K1/e^2 > K1");
   require(c.gravity >= 0.0, "gravity", c.gravity, "must be >= 0");

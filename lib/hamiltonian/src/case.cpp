@@ -22,7 +22,7 @@ std::string known_keys() {
   RunConfig c;
   visit_fields(c, [&s](std::string_view name, auto&, const char*) { s += (s.empty() ? "" : ", ") + std::string(name); });
   for (const char* k : particle_keys) s += std::string(", ") + k;
-  return s + ", description";
+  return s + ", description, kind";
 }
 
 std::string where(const std::string& path, const toml::node& node, std::string_view key) {
@@ -105,10 +105,20 @@ CaseFile read_case_file(const std::string& path) {
     throw InvalidArgument("case file '" + path + "' line " + std::to_string(src.begin.line) + ": " +
                           std::string(e.description()));
   }
+  // A case file states its kind: an empty file, or one meant for another solver, is an error.
+  const toml::node* kind = t.get("kind");
+  if (kind == nullptr)
+    throw InvalidArgument("case file '" + path + "': no 'kind' key; a Hamiltonian case starts with kind = \"hamiltonian\"");
+  if (kind->value<std::string>() != std::optional<std::string>("hamiltonian"))
+    throw InvalidArgument(where(path, *kind, "kind") + " = " + shown(*kind) + "; must be \"hamiltonian\" for hamiltonian and invariants");
+  if ((t.contains("gamma") || t.contains("x") || t.contains("y")) && !(t.contains("gamma") && t.contains("x")))
+    throw InvalidArgument("case file '" + path + "': no '" + (t.contains("gamma") ? "x" : "gamma") +
+                          "' key; gamma and x (and y) define the particles together");
   CaseFile c;
   c.path = path;
   for (const auto& [k, node] : t) {
     const std::string_view key = k.str();
+    if (key == "kind") continue;
     if (key == "description") {
       if (!node.is_string())
         throw InvalidArgument(where(path, node, key) + " = " + shown(node) + "; must be a string");

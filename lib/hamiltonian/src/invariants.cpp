@@ -62,6 +62,31 @@ InvariantErrors invariant_errors(const RunOutput& o) {
   return e;
 }
 
+std::string drift_message(const RunOutput& o, double max_drift) {
+  const InvariantErrors e = invariant_errors(o);
+  struct Worst {
+    const char* name;
+    bool conserved;
+    const std::vector<double>* err;
+  };
+  std::string worst;
+  double worst_value = 0.0;
+  for (const Worst& w : {Worst{"H", o.conserved.energy, &e.energy}, Worst{"the linear impulse", o.conserved.linear, &e.linear},
+                         Worst{"the angular impulse", o.conserved.angular, &e.angular}}) {
+    if (!w.conserved) continue;
+    for (std::size_t i = 0; i < w.err->size(); ++i) {
+      const double a = std::abs((*w.err)[i]);
+      if (!(a <= max_drift) && !(a <= worst_value)) {  // NaN counts as a drift
+        worst_value = std::isnan(a) ? HUGE_VAL : a;
+        worst = std::string(w.name) + " drifted by " + format_double(a) + " (relative, at t = " + format_double(e.t[i]) +
+                "), more than --max-drift = " + format_double(max_drift) +
+                "; the trajectory is not a solution there (smaller --dt, or a structure-preserving scheme)";
+      }
+    }
+  }
+  return worst;
+}
+
 InvariantSummary summarise(const RunOutput& o, const InvariantErrors& e, double tolerance) {
   InvariantSummary s;
   // The configured run is [0, 10T]; T from the configuration, so a run that failed early

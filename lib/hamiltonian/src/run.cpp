@@ -27,7 +27,10 @@ std::optional<std::string> setting_error(std::string_view key, const RunConfig& 
   if (key == "record_every") return bad(c.integrate.record_every >= 1, "must be >= 1");
   if (key == "seed") return bad(c.seed >= 0, "must be >= 0");
   if (key == "omega0") return bad(std::isfinite(c.omega0), "must be finite");
-  if (key == "radius") return bad(std::isfinite(c.radius) && c.radius > 0.0, "must be finite and > 0");
+  // The BEC Hamiltonian and its image vortices use R² (images at R²/z̄): R² must be finite,
+  // R < DBL_MAX^(1/2) = 1.3e154, bound 1e150; R = 1e308 gave nan and inf rows.
+  if (key == "radius")
+    return bad(std::isfinite(c.radius) && c.radius > 0.0 && c.radius <= 1e150, "must be finite, > 0 and <= 1e150 (R^2 finite)");
   if (key == "trap") return bad(std::isfinite(c.trap) && c.trap >= 0.0, "must be finite and >= 0");
   if (key == "space_dimension") return bad(c.space_dimension >= 1 && c.space_dimension <= 3, "must be 1, 2 or 3");
   return std::nullopt;  // scheme and config: checked against the system by resolve()

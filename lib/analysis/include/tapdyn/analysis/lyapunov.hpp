@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "tapdyn/analysis/orbit.hpp"
+#include "tapdyn/core/number.hpp"
 #include "tapdyn/core/jacobian.hpp"
 
 namespace tapdyn::analysis {
@@ -122,6 +123,21 @@ LyapunovResult lyapunov_spectrum(const M& map, const state_t<M>& x0, const Lyapu
     r.standard_errors += dev.cwiseProduct(dev);
   }
   r.standard_errors = (r.standard_errors / (b * (b - 1.0))).cwiseSqrt();
+  // The identity Σ ln|R_ii| = ln|det J| holds at every step up to rounding, ~ d ε κ(JQ) in each
+  // ln R_ii (Householder QR is backward stable); 1e-8 (1 + |⟨ln|det J|⟩|) leaves room for
+  // condition numbers up to ~1e7. Beyond it the tangent frame has collapsed (a step whose
+  // growth ratio exceeds what double precision holds): a status, not a number.
+  if (k == d) {
+    const double mismatch = r.exponents.sum() - r.mean_log_det;
+    const double allowed = 1e-8 * (1.0 + std::abs(r.mean_log_det));
+    if (!(std::abs(mismatch) <= allowed)) {
+      r.status = Status::not_converged;
+      r.message = "tangent frame collapsed: sum of exponents " + format_double(r.exponents.sum()) +
+                  " but <ln|det J|> = " + format_double(r.mean_log_det) + " (allowed difference " +
+                  format_double(allowed) + ")";
+      return r;
+    }
+  }
   r.status = Status::ok;
   return r;
 }

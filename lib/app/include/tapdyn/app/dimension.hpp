@@ -19,6 +19,12 @@ namespace tapdyn::app {
 std::vector<Eigen::VectorXd> read_points(const std::string& path, const std::string& columns,
                                          std::vector<std::string>& used);
 
+/// Bytes `dimension` holds at its peak for `points` points of dimension `dim`: the points as
+/// they are produced (a fixed-size state and a VectorXd copy each), the point list handed to
+/// correlation_dimension and its kd-tree (an index record and about one tree node per point,
+/// CGAL's Kd_tree with buckets of 10). For require_memory before the run.
+double dimension_memory(long long points, int dim);
+
 /// Writes the C(r) table (columns r, C, pairs, fitted) with `prov` (the source already
 /// described) plus the options, the point count, the status and, if ok, D2 and its window.
 void write_dimension_table(const analysis::CorrelationDimensionResult& r,

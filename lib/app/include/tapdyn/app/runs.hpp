@@ -29,6 +29,14 @@ std::vector<std::vector<double>> effective_ics(const RunSpec& s);
 /// Adds system, parameters and ICs to a provenance block.
 void describe(const RunSpec& s, Provenance& p);
 
+/// Bytes a table row of `numbers` values takes as text at most (25 characters a number: the
+/// shortest round-trip form of a double is at most 24, plus the separator).
+inline double row_text_bytes(double numbers) { return 25.0 * numbers; }
+/// Bytes held at the peak of orbit_runs and write_orbit_table: `record` points of a `dim`-dimensional
+/// map for each of `n_ics` initial conditions (the analysis's fixed-size states, their VectorXd
+/// copies) and the table's text, which may be doubled by the string's growth. For require_memory.
+double orbit_memory(long long n_ics, long long record, int dim);
+
 /// Lyapunov spectrum from each initial condition.
 std::vector<analysis::LyapunovResult> lyapunov_runs(const RunSpec& s, const analysis::LyapunovOptions& o);
 

@@ -49,6 +49,10 @@ struct Subcommand {
 /// --help: 0). `argv_text` is the shell-quoted command line kept for provenance.
 int run_main(CLI::App& app, std::vector<Subcommand>& subs, int argc, char** argv);
 
+/// Adds --max-memory BYTES (set_memory_limit; core/memory.hpp) to `app`; run_main adds it to
+/// every subcommand.
+void add_memory_flag(CLI::App& app);
+
 /// The command line of the current invocation, shell-quoted (set by run_main).
 const std::string& command_line();
 
@@ -77,6 +81,16 @@ struct SystemFlags {
 /// through the installed loader (tapdyn::load_system_file) while parsing; `f.system` then
 /// holds the registered name.
 void add_system_flags(CLI::App& app, SystemFlags& f, bool required = true);
+/// A CLI11 check for an option naming a file: an empty value ('') is refused, not taken as
+/// "not given".
+const CLI::Validator& file_name_check();
+
+/// Rewrites the names of option fields in an error message ("OrbitOptions::record = 0") into the
+/// flags of `app` they are bound to ("--record = 0"), for every Type::field whose flag
+/// (flag_name(field)) `app` has; in a subcommand that reads a case file (--case and --set) any
+/// other field is named as the case key it comes from. run_main applies it to every error.
+std::string name_flags(const std::string& message, const CLI::App& app);
+
 /// Adds -o/--output and --plot.
 void add_output_flags(CLI::App& app, SystemFlags& f, const std::string& what);
 /// Adds --threads.

@@ -29,6 +29,13 @@ class IoError : public Error {
   using Error::Error;
 };
 
+/// A numerical failure found where a result was to be written (a non-finite value in a data
+/// row): the run reports it (exit 1) instead of presenting it as a result.
+class NumericalFailure : public Error {
+ public:
+  using Error::Error;
+};
+
 namespace detail {
 [[noreturn]] void assertion_failed(const char* expr, const char* file, int line);
 }  // namespace detail

@@ -50,6 +50,9 @@ class AtomicFile {
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
 
+  /// Writes `bytes`. Data rows (lines not starting with '#') must hold finite numbers: a token
+  /// nan, inf or infinity (any case and sign) throws NumericalFailure naming the row and column,
+  /// before that chunk is written, and discards the temporary (docs/formats.md).
   void write(std::string_view bytes);
   /// Flushes, closes and renames onto the final path. Throws IoError on failure.
   void commit();
@@ -74,6 +77,14 @@ class AtomicFile {
   bool digest_ = false;          ///< counting rows and hashing (start_digest)
   bool line_has_text_ = false;   ///< the current line has a character other than '\n'
   long long digest_rows_ = 0;
+  // The finite-number check of write(): where the previous chunk stopped.
+  bool line_start_ = true;       ///< the next byte starts a line
+  bool comment_line_ = false;    ///< the current line starts with '#'
+  long long data_line_ = 0;      ///< lines written so far (1-based number of the current one)
+  int column_ = 0;               ///< tokens started on the current line
+  std::string token_;            ///< the current token's first characters (lower case), if short
+  bool token_long_ = false;      ///< the current token is longer than any non-finite spelling
+  void check_finite(std::string_view bytes);
   std::uint64_t digest_hash_ = 0;
 };
 

@@ -80,13 +80,25 @@ DemCase load_case(const std::string& path);
 /// Applies "key=value" (an override from --set); same checks as the file.
 void apply_setting(DemCase& c, std::string_view assignment);
 
+/// Output times of a run of the case: duration / output_interval + 2, an upper bound (an interval
+/// shorter than the step is one sample a step, fewer). 2 when either key is not positive.
+double output_times(const DemCase& c);
+/// Bytes a DEM run of the case holds at its peak: the per-sphere parameters and state (about 24
+/// doubles a sphere), the records kept (trajectories: 1 + 2N numbers an output time; samples: a
+/// Sample) and the text of the largest file, written from memory. For require_memory.
+double memory_estimate(const DemCase& c);
+/// The case keys that size a run, for messages: "case keys n_spheres = N, duration = D s,
+/// output_interval = I s (R output times)".
+std::string size_keys(const DemCase& c);
+
 /// A case turned into the solver's inputs.
 struct DemSetup {
   ColumnParams params;
   std::vector<double> y0, v0;  ///< initial positions and velocities
   RunOptions options;
 };
-/// Validates the case (InvalidArgument naming the key and the constraint) and builds the setup.
+/// Validates the case (InvalidArgument naming the key and the constraint), checks memory_estimate
+/// against the memory limit (require_memory) and builds the setup.
 DemSetup build(const DemCase& c);
 
 }  // namespace tapdyn::dem

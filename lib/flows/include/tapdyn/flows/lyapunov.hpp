@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "tapdyn/core/number.hpp"
 #include "tapdyn/core/status.hpp"
 #include "tapdyn/flows/integrate.hpp"
 
@@ -44,6 +45,9 @@ struct FlowLyapunovResult {
   Eigen::VectorXd standard_errors;  ///< standard error of each λ_i from the block means
   std::vector<Eigen::VectorXd> block_means;  ///< λ estimate of each block, in order
   long long reorthonormalisations = 0;       ///< QR steps performed (transient included)
+  double sum_exponents = 0.0;      ///< Σλ_i over all d exponents (per unit time)
+  double mean_divergence = 0.0;    ///< ⟨div f⟩ = ⟨tr J⟩ over the same intervals, integrated with the orbit
+  double mismatch_standard_error = 0.0;  ///< standard error of Σλ − ⟨div f⟩ from the block means
   bool analytic_jacobian = true;             ///< false: central differences of the field
 };
 
@@ -55,6 +59,10 @@ struct FlowLyapunovResult {
 /// A. Wolf, J. B. Swift, H. L. Swinney, J. A. Vastano, Physica D 16, 285 (1985).
 /// Standard errors: standard deviation of block means / √blocks (blocks treated as
 /// independent, which underestimates the error if blocks are shorter than the correlation time).
+/// Check: Σ ln|R_ii| over an interval is ln|det Φ| = ∫ tr J dt (Liouville), so Σλ must equal
+/// ⟨div f⟩, integrated as one more component; when the tangent frame collapses inside an
+/// interval (growth ratios beyond 1/ε) the small R_ii are lost and Σλ departs from it: status
+/// not_converged ("tangent frame collapsed") when |Σλ − ⟨div f⟩| > 3 SE + 1e-6 (1 + |⟨div f⟩|).
 template <vector_field F>
 FlowLyapunovResult flow_lyapunov_spectrum(const F& f, const state_t<F>& x0, const FlowLyapunovOptions& o = {}) {
   constexpr int d = dimension_v<F>;
@@ -74,10 +82,14 @@ FlowLyapunovResult flow_lyapunov_spectrum(const F& f, const state_t<F>& x0, cons
     const Eigen::Map<const Frame> phi(y.data() + d);
     Eigen::Map<Frame> dphi(dy.data() + d);
     dphi.noalias() = j * phi;
+    dy(d * (d + 1)) = j.trace();  // ∫ div f over the interval (reset at each QR)
   };
-  Augmented y(d * (d + 1));
+  Augmented y(d * (d + 1) + 1);
   y.head(d) = x0;
   Eigen::Map<Frame>(y.data() + d).setIdentity();
+  y(d * (d + 1)) = 0.0;
+  double div_sum = 0.0, mismatch_block = 0.0;
+  std::vector<double> mismatch_means;
   const long long n_transient = static_cast<long long>(std::llround(o.transient / o.interval));
   const long long n_avg = std::max<long long>(o.blocks, std::llround(o.time / o.interval));
   const long long block_len = n_avg / o.blocks;
@@ -109,15 +121,23 @@ FlowLyapunovResult flow_lyapunov_spectrum(const F& f, const state_t<F>& x0, cons
     // Only |R_ii| enters the exponents, so Q may carry either sign convention.
     Eigen::Matrix<double, d, 1> diag = qr.matrixQR().diagonal();
     phi = q;
+    const double div_interval = y(d * (d + 1)) / o.interval;
+    y(d * (d + 1)) = 0.0;
     if (n < n_transient) continue;
+    double log_det = 0.0;
     for (int i = 0; i < d; ++i) {
       const double l = std::log(std::abs(diag(i))) / o.interval;
       sum(i) += l;
       block_sum(i) += l;
+      log_det += l;
     }
+    div_sum += div_interval;
+    mismatch_block += log_det - div_interval;
     if (++in_block == block_len && static_cast<int>(r.block_means.size()) < o.blocks) {
       r.block_means.push_back(block_sum / static_cast<double>(block_len));
+      mismatch_means.push_back(mismatch_block / static_cast<double>(block_len));
       block_sum.setZero();
+      mismatch_block = 0.0;
       in_block = 0;
     }
   }
@@ -127,9 +147,26 @@ FlowLyapunovResult flow_lyapunov_spectrum(const F& f, const state_t<F>& x0, cons
   const double b = static_cast<double>(r.block_means.size());
   for (const auto& m : r.block_means) var += (m - mean).cwiseAbs2();
   r.standard_errors = (var / (b * (b - 1.0))).cwiseSqrt().head(k);
+  r.sum_exponents = mean.sum();
+  r.mean_divergence = div_sum / static_cast<double>(n_avg);
+  double mismatch_var = 0.0;
+  const double mismatch = r.sum_exponents - r.mean_divergence;
+  for (double m : mismatch_means) mismatch_var += (m - mismatch) * (m - mismatch);
+  r.mismatch_standard_error = std::sqrt(mismatch_var / (b * (b - 1.0)));
   if (!r.exponents.allFinite()) {
     r.status = Status::non_finite;
     r.message = "tangent frame degenerated (an exponent is not finite)";
+    return r;
+  }
+  // In exact arithmetic the two agree interval by interval; what is left is the integration
+  // error of ln|det Φ| (relative ~ the integrator's tolerances, far below 1e-6 at the defaults)
+  // and its spread over the blocks (3 standard errors).
+  const double allowed = 3.0 * r.mismatch_standard_error + 1e-6 * (1.0 + std::abs(r.mean_divergence));
+  if (!(std::abs(mismatch) <= allowed)) {
+    r.status = Status::not_converged;
+    r.message = "tangent frame collapsed: sum of exponents " + format_double(r.sum_exponents) + " but <div f> = " +
+                format_double(r.mean_divergence) + " (allowed difference " + format_double(allowed) +
+                "); the growth over one QR interval exceeds what double precision holds: shorten --interval";
     return r;
   }
   r.status = Status::ok;

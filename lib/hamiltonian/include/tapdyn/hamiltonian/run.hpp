@@ -85,6 +85,10 @@ struct InvariantErrors {
 };
 InvariantErrors invariant_errors(const RunOutput& out);
 
+/// Empty if every conserved invariant's relative error (invariant_errors) stays <= `max_drift`
+/// over the run; else "H drifted by 2.5 (relative, max at t = 2.2) > 0.001" for the worst one.
+std::string drift_message(const RunOutput& out, double max_drift);
+
 /// Summary of `tapdyn invariants`: the configured run is [0, 10T], T = steps·dt/10.
 struct InvariantSummary {
   double max_energy_T = 0.0;     ///< max |ΔH/H| over [0, T]

@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+/// What a BSR run of a case will cost, checked by build() before anything is allocated or run:
+/// the memory it holds (records, grid) and the steps it takes.
+#include "tapdyn/bsr/output.hpp"
+
+namespace tapdyn::bsr {
+
+/// Cells of the grid the case and options give: Eulerian ⌈height/h⌉, h = d/(2 cells_per_radius),
+/// height N d + 2 cm by default; Lagrangian N × cells_per_sphere. 0 if the options are invalid
+/// (left to validation).
+double grid_cells(const dem::DemCase& c, const CaseOptions& o);
+
+/// Bytes a run holds at its peak: the grid's state and work arrays (about 40 doubles a cell), the
+/// records (4 + N numbers an output time, and the 2 fields of every cell with the Eulerian
+/// scheme) and the text of markers.dat and fields.dat, written from memory.
+double memory_estimate(const dem::DemCase& c, const CaseOptions& o);
+
+/// Throws InvalidArgument naming the key if the run cannot finish within `max_steps` steps:
+/// output times (duration / output_interval; every output time ends a step) above it, or the
+/// steps duration / dt0 above it, dt0 the step the scheme takes on the initial column (the
+/// Courant step; an estimate, as the step follows the column's sound speed).
+void require_work(const dem::DemCase& c, double dt0, long long max_steps);
+
+}  // namespace tapdyn::bsr
