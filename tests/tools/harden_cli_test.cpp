@@ -113,7 +113,8 @@ TEST_CASE("lyapunov: a sum of exponents that misses <div f> is a status, not a n
 TEST_CASE("hamiltonian reports its invariant drift as a status", "[unit]") {
   TempDir d("harden_drift");
   const std::string out = d.file("rk4.tsv");
-  // RK4 through Aref's collapse (tau = 2.12): H jumped from -3.6 to 5.4 with exit 0.
+  // RK4 (not structure-preserving) through Aref's collapse at tau = 2.12: H went from -0.28768 to
+  // -0.56510 (measured with the release before this check, dt = 1e-3) and the run exited 0.
   const auto r = run_tapdyn("hamiltonian --case " + fig("vortex_collapse.toml") + " --scheme rk4 --steps 3000 -o '" + out + "'");
   CAPTURE(r.err);
   CHECK(r.status == 1);

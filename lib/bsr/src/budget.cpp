@@ -25,13 +25,18 @@ double memory_estimate(const dem::DemCase& c, const CaseOptions& o) {
          records * (2.0 + n) * text + records * 2.0 * fields * text;
 }
 
+void require_output_times(const dem::DemCase& c, long long max_steps) {
+  const double outputs = c.duration / c.output_interval;
+  if (outputs > static_cast<double>(max_steps))
+    throw InvalidArgument("duration = " + format_double(c.duration) + " s, output_interval = " +
+                          format_double(c.output_interval) + " s: " + format_double(outputs) +
+                          " output times, each the end of a step; the BSR step limit is " + std::to_string(max_steps) +
+                          " (lengthen output_interval or shorten duration)");
+}
+
 void require_work(const dem::DemCase& c, double dt0, long long max_steps) {
   const double limit = static_cast<double>(max_steps);
-  const double outputs = c.duration / c.output_interval;
-  if (outputs > limit)
-    throw InvalidArgument("output_interval = " + format_double(c.output_interval) + " s: duration / output_interval = " +
-                          format_double(outputs) + " output times, each the end of a step; the BSR step limit is " +
-                          std::to_string(max_steps) + " (lengthen output_interval or shorten duration)");
+  require_output_times(c, max_steps);
   if (!(dt0 > 0.0 && std::isfinite(dt0)))
     throw InvalidArgument("the stable time step of the initial column is dt = " + format_double(dt0) +
                           " s: the stiffness K1/(m m0) from k1 = " + format_double(c.k1) + " dyn/cm, density = " +

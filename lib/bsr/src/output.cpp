@@ -11,6 +11,8 @@
 namespace tapdyn::bsr {
 
 CaseSetup build(const dem::DemCase& c, const CaseOptions& o) {
+  if (c.duration > 0.0 && c.output_interval > 0.0)  // else the validation below names the key
+    require_output_times(c, o.scheme == Scheme::lagrangian ? lagrangian::RunOptions{}.max_steps : RunOptions{}.max_steps);
   require_memory(memory_estimate(c, o), "--height = " + format_double(o.height) + " cm, --cells-per-radius = " +
                                             std::to_string(o.cells_per_radius) + " (" + format_double(grid_cells(c, o)) +
                                             " cells) and " + dem::size_keys(c));

@@ -5,6 +5,7 @@
 #include <Eigen/LU>
 #include <Eigen/QR>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -123,13 +124,16 @@ LyapunovResult lyapunov_spectrum(const M& map, const state_t<M>& x0, const Lyapu
     r.standard_errors += dev.cwiseProduct(dev);
   }
   r.standard_errors = (r.standard_errors / (b * (b - 1.0))).cwiseSqrt();
-  // The identity Σ ln|R_ii| = ln|det J| holds at every step up to rounding, ~ d ε κ(JQ) in each
-  // ln R_ii (Householder QR is backward stable); 1e-8 (1 + |⟨ln|det J|⟩|) leaves room for
-  // condition numbers up to ~1e7. Beyond it the tangent frame has collapsed (a step whose
-  // growth ratio exceeds what double precision holds): a status, not a number.
+  // The identity Σ ln|R_ii| = ln|det J| holds at every step up to rounding: ~ d ε κ(JQ) in each
+  // ln R_ii (Householder QR is backward stable), 1e-8 leaves room for condition numbers up to ~1e7;
+  // plus the rounding of the two plain sums of n terms, at most n ε each relative to the terms'
+  // size (Higham, Accuracy and Stability, 2nd ed., §4.2; measured 1.5e-11 for Hénon at n = 1e6).
+  // Beyond it the tangent frame has collapsed (a growth ratio within one step beyond what double
+  // precision holds): a status, not a number.
   if (k == d) {
     const double mismatch = r.exponents.sum() - r.mean_log_det;
-    const double allowed = 1e-8 * (1.0 + std::abs(r.mean_log_det));
+    const double size = 1.0 + std::abs(r.mean_log_det) + r.exponents.cwiseAbs().sum();
+    const double allowed = (1e-8 + 2.0 * n_avg * std::numeric_limits<double>::epsilon()) * size;
     if (!(std::abs(mismatch) <= allowed)) {
       r.status = Status::not_converged;
       r.message = "tangent frame collapsed: sum of exponents " + format_double(r.exponents.sum()) +

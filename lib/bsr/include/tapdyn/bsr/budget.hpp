@@ -16,6 +16,10 @@ double grid_cells(const dem::DemCase& c, const CaseOptions& o);
 /// scheme) and the text of markers.dat and fields.dat, written from memory.
 double memory_estimate(const dem::DemCase& c, const CaseOptions& o);
 
+/// Throws InvalidArgument naming duration and output_interval if duration / output_interval output
+/// times (each the end of a step) exceed `max_steps`; checked first, before any allocation.
+void require_output_times(const dem::DemCase& c, long long max_steps);
+
 /// Throws InvalidArgument naming the key if the run cannot finish within `max_steps` steps:
 /// output times (duration / output_interval; every output time ends a step) above it, or the
 /// steps duration / dt0 above it, dt0 the step the scheme takes on the initial column (the

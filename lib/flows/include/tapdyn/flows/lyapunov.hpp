@@ -158,9 +158,11 @@ FlowLyapunovResult flow_lyapunov_spectrum(const F& f, const state_t<F>& x0, cons
     r.message = "tangent frame degenerated (an exponent is not finite)";
     return r;
   }
-  // In exact arithmetic the two agree interval by interval; what is left is the integration
-  // error of ln|det Φ| (relative ~ the integrator's tolerances, far below 1e-6 at the defaults)
-  // and its spread over the blocks (3 standard errors).
+  // In exact arithmetic the two agree interval by interval (Liouville); what is left is the
+  // integration error of ln|det Φ| and of ∫ div f, both set by the integrator's tolerances: at the
+  // defaults Lorenz gave Σλ − div f = 5.6e-7 on 13.67, 4e-8 relative (measured with the release
+  // before this check, --time 100), so 1e-6 relative is 25 times that; plus 3 standard errors of
+  // the block means. A collapsed frame misses by O(1) (Lorenz --interval 5: −5.68 against −13.67).
   const double allowed = 3.0 * r.mismatch_standard_error + 1e-6 * (1.0 + std::abs(r.mean_divergence));
   if (!(std::abs(mismatch) <= allowed)) {
     r.status = Status::not_converged;
