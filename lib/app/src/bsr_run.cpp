@@ -6,13 +6,23 @@
 #include <filesystem>
 
 #include "rows.hpp"
+#include "bsr_budget.hpp"
 #include "tapdyn/core/error.hpp"
+#include "tapdyn/core/memory.hpp"
 #include "tapdyn/core/number.hpp"
 
 namespace tapdyn::app {
 
 BsrCaseSetup build_bsr_case(const dem::DemCase& c, const BsrCaseOptions& o) {
-  const dem::DemSetup d = dem::build(c);  // the DEM's validation of every key
+  if (c.duration > 0.0 && c.output_interval > 0.0)  // else the validation below names the key
+    require_output_times(c, o.scheme == BsrScheme::lagrangian ? bsr::lagrangian::RunOptions{}.max_steps
+                                                              : bsr::RunOptions{}.max_steps);
+  require_memory(memory_estimate(c, o), "--height = " + format_double(o.height) + " cm, --cells-per-radius = " +
+                                            std::to_string(o.cells_per_radius) + " (" + format_double(grid_cells(c, o)) +
+                                            " cells) and " + dem::size_keys(c));
+  dem::DemCase checked = c;  // the DEM's validation of every key, not its memory: no DEM run here
+  checked.write_trajectories = checked.write_com = checked.write_energy = false;
+  const dem::DemSetup d = dem::build(checked);
   if (c.initial_gap != 0.0)
     throw InvalidArgument("initial_gap = " + format_double(c.initial_gap) +
                           "; the BSR model starts from a packed column at rest: must be 0");
@@ -49,6 +59,7 @@ BsrCaseSetup build_bsr_case(const dem::DemCase& c, const BsrCaseOptions& o) {
     bsr::lagrangian::validate(l);
     p.m0 = l.m0;
     s.linitial = bsr::lagrangian::initial_state(l);
+    require_work(c, bsr::lagrangian::time_step(l, s.linitial, s.options.courant), bsr::lagrangian::RunOptions{}.max_steps);
     if (o.closure == bsr::lagrangian::Closure::kernel && o.relax) {
       s.lrelax = bsr::lagrangian::relax(l, s.linitial);
       if (s.lrelax.status == Status::non_finite)
@@ -58,6 +69,7 @@ BsrCaseSetup build_bsr_case(const dem::DemCase& c, const BsrCaseOptions& o) {
     return s;
   }
   s.initial = bsr::initial_state(p, c.n_spheres);
+  require_work(c, bsr::max_time_step(s.initial, p, s.options.courant), s.options.max_steps);
   if (o.relax) {
     s.relaxation = bsr::relax_column(p, s.initial, bsr::RelaxOptions{});
     if (s.relaxation.status == Status::non_finite)

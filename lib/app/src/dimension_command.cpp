@@ -8,11 +8,17 @@
 #include "tapdyn/app/dimension.hpp"
 #include "tapdyn/app/runs.hpp"
 #include "tapdyn/core/error.hpp"
+#include "tapdyn/core/memory.hpp"
 #include "tapdyn/maps/catalogue.hpp"
 
 namespace tapdyn::app {
 
 namespace {
+/// Refuses a run whose points would not fit in memory, before any is computed.
+void check_memory(const DimensionCommand& f, std::size_t dim) {
+  require_memory(dimension_memory(f.points, static_cast<int>(dim)), "--points = " + std::to_string(f.points));
+}
+
 /// The points of the run and where they came from.
 struct Points {
   std::vector<Eigen::VectorXd> points;
@@ -31,6 +37,7 @@ Points flow_points(const DimensionCommand& f, Provenance& prov, const std::funct
   section.transient = f.transient;
   const auto req = section.request(flow, f.integrator.get(), f.given);
   const std::vector<double> ic = checked_ics(e, f.sys.initial_conditions(), true).front();
+  check_memory(f, e.variables.size());
   open_outputs();
   const auto run =
       flows::run_section(flow, Eigen::Map<const Eigen::VectorXd>(ic.data(), static_cast<Eigen::Index>(ic.size())), req);
@@ -58,6 +65,7 @@ Points map_points(const DimensionCommand& f, Provenance& prov, const std::functi
   oo.transient = f.transient;
   oo.record = f.points;
   oo.max_period = 1;
+  check_memory(f, maps::find_map(spec.system).variables.size());
   open_outputs();
   auto runs = orbit_runs(spec, oo);
   Points p;

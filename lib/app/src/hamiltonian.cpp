@@ -169,12 +169,20 @@ RunReport run_hamiltonian(const HamiltonianOptions& o) {
   RunReport r;
   AtomicFile out(o.output);
   const auto result = hamiltonian::run(o.config);
-  write_trajectory(result, Provenance{"hamiltonian", o.command_line, {}, {}}, out);
+  const std::string drift = hamiltonian::drift_message(result, o.max_drift);
+  Provenance prov{"hamiltonian", o.command_line, {}, {}};
+  prov.add("invariant drift", drift.empty() ? "within --max-drift = " + format_double(o.max_drift) : drift);
+  write_trajectory(result, prov, out);
   out.commit();
   if (!out.is_stdout()) r.written.push_back(o.output);
   r.status = result.result.status;
   if (r.status != Status::ok) {
     r.message = std::string(to_string(r.status)) + ": " + result.result.message;
+    return r;
+  }
+  if (!drift.empty()) {
+    r.check_failed = true;
+    r.message = "invariant_drift: " + drift;
     return r;
   }
   if (!o.plot.empty()) {

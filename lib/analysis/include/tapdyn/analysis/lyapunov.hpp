@@ -5,11 +5,13 @@
 #include <Eigen/LU>
 #include <Eigen/QR>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "tapdyn/analysis/orbit.hpp"
 #include "tapdyn/analysis/qr_spectrum.hpp"
+#include "tapdyn/core/number.hpp"
 #include "tapdyn/core/jacobian.hpp"
 
 namespace tapdyn::analysis {
@@ -91,9 +93,28 @@ LyapunovResult lyapunov_spectrum(const M& map, const state_t<M>& x0, const Lyapu
   }
   if (s.status != Status::ok) return r;
   r.exponents = std::move(s.exponents);
-  r.mean_log_det = log_det_sum / static_cast<double>(opt.iterations);
+  const double n_avg = static_cast<double>(opt.iterations);
+  r.mean_log_det = log_det_sum / n_avg;
   r.standard_errors = std::move(s.standard_errors);
   r.block_means = std::move(s.block_means);
+  // The identity Σ ln|R_ii| = ln|det J| holds at every step up to rounding: ~ d ε κ(JQ) in each
+  // ln R_ii (Householder QR is backward stable), 1e-8 leaves room for condition numbers up to ~1e7;
+  // plus the rounding of the two plain sums of n terms, at most n ε each relative to the terms'
+  // size (Higham, Accuracy and Stability, 2nd ed., §4.2; measured 1.5e-11 for Hénon at n = 1e6).
+  // Beyond it the tangent frame has collapsed (a growth ratio within one step beyond what double
+  // precision holds): a status, not a number.
+  if (k == d) {
+    const double mismatch = r.exponents.sum() - r.mean_log_det;
+    const double size = 1.0 + std::abs(r.mean_log_det) + r.exponents.cwiseAbs().sum();
+    const double allowed = (1e-8 + 2.0 * n_avg * std::numeric_limits<double>::epsilon()) * size;
+    if (!(std::abs(mismatch) <= allowed)) {
+      r.status = Status::not_converged;
+      r.message = "tangent frame collapsed: sum of exponents " + format_double(r.exponents.sum()) +
+                  " but <ln|det J|> = " + format_double(r.mean_log_det) + " (allowed difference " +
+                  format_double(allowed) + ")";
+      return r;
+    }
+  }
   r.status = Status::ok;
   return r;
 }

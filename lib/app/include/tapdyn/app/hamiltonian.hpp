@@ -30,9 +30,12 @@ struct HamiltonianOptions {
   std::string output = "-";       ///< data file, "-" for stdout (`invariants`: "-" writes none)
   std::string plot;               ///< PNG drawn from `output`; empty: none
   std::string command_line;       ///< for the provenance
+  double max_drift = 1e-3;        ///< `hamiltonian`: largest relative drift of a conserved invariant (> 0)
 };
 /// `tapdyn hamiltonian`: integrates and writes the trajectory (also when the run fails: the steps
-/// before the failure, status in the header); the picture only after a successful run.
+/// before the failure, status in the header); the picture only after a successful run. The
+/// invariants' drift is a verdict on the run, as in `invariants`: beyond `max_drift` the header
+/// says so and the report is check_failed (exit 1), the trajectory still written.
 RunReport run_hamiltonian(const HamiltonianOptions& o);
 /// `tapdyn invariants`: integrates over [0, 10T] (config.integrate.steps already ×10), reports the
 /// invariant errors (text) and writes their time series if `output` is a file (and draws them).

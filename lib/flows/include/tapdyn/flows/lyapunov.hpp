@@ -4,11 +4,13 @@
 /// Benettin QR re-orthonormalisation at a fixed interval.
 #include <Eigen/Core>
 #include <Eigen/QR>
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include "tapdyn/analysis/qr_spectrum.hpp"
+#include "tapdyn/core/number.hpp"
 #include "tapdyn/core/status.hpp"
 #include "tapdyn/flows/integrate.hpp"
 
@@ -45,6 +47,9 @@ struct FlowLyapunovResult {
   Eigen::VectorXd standard_errors;  ///< standard error of each λ_i from the block means
   std::vector<Eigen::VectorXd> block_means;  ///< λ estimate of each block, in order
   long long reorthonormalisations = 0;       ///< QR steps performed (transient included)
+  double sum_exponents = 0.0;      ///< Σλ_i over all d exponents (per unit time)
+  double mean_divergence = 0.0;    ///< ⟨div f⟩ = ⟨tr J⟩ over the same intervals, integrated with the orbit
+  double mismatch_standard_error = 0.0;  ///< standard error of Σλ − ⟨div f⟩ from the block means
   bool analytic_jacobian = true;             ///< false: central differences of the field
 };
 
@@ -57,6 +62,11 @@ struct FlowLyapunovResult {
 /// A. Wolf, J. B. Swift, H. L. Swinney, J. A. Vastano, Physica D 16, 285 (1985).
 /// Standard errors: standard deviation of block means / √blocks (blocks treated as
 /// independent, which underestimates the error if blocks are shorter than the correlation time).
+/// Check: Σ ln|R_ii| over an interval is ln|det Φ| = ∫ tr J dt (Liouville), so Σλ must equal
+/// ⟨div f⟩, integrated as one more component; when the tangent frame collapses inside an
+/// interval (growth ratios beyond 1/ε) the small R_ii are lost and Σλ departs from it: status
+/// not_converged ("tangent frame collapsed") when |Σλ − ⟨div f⟩| > 3 SE + 1e4 tol (1 + |⟨div f⟩|),
+/// tol the larger of the integrator's atol and rtol.
 template <vector_field F>
 FlowLyapunovResult flow_lyapunov_spectrum(const F& f, const state_t<F>& x0, const FlowLyapunovOptions& o = {}) {
   constexpr int d = dimension_v<F>;
@@ -76,13 +86,22 @@ FlowLyapunovResult flow_lyapunov_spectrum(const F& f, const state_t<F>& x0, cons
     const Eigen::Map<const Frame> phi(y.data() + d);
     Eigen::Map<Frame> dphi(dy.data() + d);
     dphi.noalias() = j * phi;
+    dy(d * (d + 1)) = j.trace();  // ∫ div f over the interval (reset at each QR)
   };
-  Augmented y(d * (d + 1));
+  Augmented y(d * (d + 1) + 1);
   y.head(d) = x0;
+  y(d * (d + 1)) = 0.0;
+  const long long n_transient = static_cast<long long>(std::llround(o.transient / o.interval));
+  const long long n_avg = std::max<long long>(o.blocks, std::llround(o.time / o.interval));
+  // ∫ div f over each averaged interval, in qr_spectrum's blocks (same block length and count).
+  const long long block_len = n_avg / o.blocks;
+  double div_sum = 0.0, div_block = 0.0;
+  long long in_block = 0;
+  std::vector<double> div_means;
   double t = 0.0;
   // The tangent step of a flow: one interval of the flow and its variational equations,
   // the frame carried in y after the state.
-  const auto step = [&](long long /*n*/, Frame& frame) {
+  const auto step = [&](long long n, Frame& frame) {
     Eigen::Map<Frame>(y.data() + d) = frame;
     // The guard stops inside the interval when the orbit escapes (a solution blowing up in
     // finite time never reaches the interval's end).
@@ -102,10 +121,19 @@ FlowLyapunovResult flow_lyapunov_spectrum(const F& f, const state_t<F>& x0, cons
       return r.status;
     }
     frame = Eigen::Map<const Frame>(y.data() + d);
+    const double div_interval = y(d * (d + 1)) / o.interval;
+    y(d * (d + 1)) = 0.0;
+    if (n >= n_transient) {
+      div_sum += div_interval;
+      div_block += div_interval;
+      if (++in_block == block_len && static_cast<long long>(div_means.size()) < o.blocks) {
+        div_means.push_back(div_block / static_cast<double>(block_len));
+        div_block = 0.0;
+        in_block = 0;
+      }
+    }
     return Status::ok;
   };
-  const long long n_transient = static_cast<long long>(std::llround(o.transient / o.interval));
-  const long long n_avg = std::max<long long>(o.blocks, std::llround(o.time / o.interval));
   // Only |R_ii| enters the exponents, so Q may carry either sign convention. All d vectors are
   // carried; a vanishing R_ii shows as a non-finite exponent at the end.
   analysis::QrSpectrum s =
@@ -113,10 +141,35 @@ FlowLyapunovResult flow_lyapunov_spectrum(const F& f, const state_t<F>& x0, cons
   if (s.status != Status::ok) return r;
   r.exponents = s.exponents.head(k);
   r.standard_errors = s.standard_errors.head(k);
+  r.sum_exponents = s.exponents.sum();
+  r.mean_divergence = div_sum / static_cast<double>(n_avg);
+  const double mismatch = r.sum_exponents - r.mean_divergence;
+  double mismatch_var = 0.0;
+  const double b = static_cast<double>(s.block_means.size());
+  for (std::size_t i = 0; i < s.block_means.size() && i < div_means.size(); ++i) {
+    const double m = s.block_means[i].sum() - div_means[i];
+    mismatch_var += (m - mismatch) * (m - mismatch);
+  }
+  r.mismatch_standard_error = std::sqrt(mismatch_var / (b * (b - 1.0)));
   r.block_means = std::move(s.block_means);
   if (!r.exponents.allFinite()) {
     r.status = Status::non_finite;
     r.message = "tangent frame degenerated (an exponent is not finite)";
+    return r;
+  }
+  // In exact arithmetic the two agree interval by interval (Liouville); what is left is the
+  // integration error of ln|det Φ| and of ∫ div f, both set by the integrator's tolerances: at the
+  // defaults (atol = rtol = 1e-10) Lorenz gave Σλ − div f = 5.6e-7 on 13.67, 4e-8 relative, i.e.
+  // 400 tolerances (measured with the release before this check, --time 100); allowed: 1e4
+  // tolerances relative (1e-6 at the defaults, 25 times the measured), plus 3 standard errors of
+  // the block means. A collapsed frame misses by O(1) (Lorenz --interval 5: −5.68 against −13.67).
+  const double tolerance = std::max(o.integrator.atol, o.integrator.rtol);
+  const double allowed = 3.0 * r.mismatch_standard_error + 1e4 * tolerance * (1.0 + std::abs(r.mean_divergence));
+  if (!(std::abs(mismatch) <= allowed)) {
+    r.status = Status::not_converged;
+    r.message = "tangent frame collapsed: sum of exponents " + format_double(r.sum_exponents) + " but <div f> = " +
+                format_double(r.mean_divergence) + " (allowed difference " + format_double(allowed) +
+                "); the growth over one QR interval exceeds what double precision holds: shorten --interval";
     return r;
   }
   r.status = Status::ok;
