@@ -14,6 +14,7 @@ endif()
 option(TAPDYN_BUILD_TESTS "Build the Catch2 test suite (default: only when tapdyn is the top-level project)"
   ${PROJECT_IS_TOP_LEVEL})
 option(TAPDYN_BUILD_BENCHMARKS "Build the benchmarks under scripts/bench" OFF)
+option(TAPDYN_FUZZ "Build the libFuzzer targets fuzz_case and fuzz_flags (clang; preset fuzz)" OFF)
 
 # Every dependency is a Debian 12 package (scripts/setup-deps.sh installs them).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -68,4 +69,7 @@ if(TAPDYN_BUILD_TESTS)
 endif()
 if(TAPDYN_BUILD_BENCHMARKS)
   add_subdirectory(scripts/bench)
+endif()
+if(TAPDYN_FUZZ)
+  add_subdirectory(fuzz)
 endif()

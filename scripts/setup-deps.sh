@@ -17,6 +17,7 @@ packages=(
   libtomlplusplus-dev # toml++: case files
   libginac-dev        # GiNaC: symbolic Jacobians of user equation files (lib/usersys)
   gnuplot-nox        # --plot pictures (pngcairo terminal)
+  clang              # libFuzzer targets (fuzz/, preset fuzz; clang 14 ships libFuzzer)
   libbenchmark-dev   # Google Benchmark (benchmarks only)
   auto-07p gfortran  # AUTO-07p continuation peer check (it compiles Fortran equation files)
   libopenmpi-dev openmpi-bin  # Open MPI 4.1: mpirun sweeps and scans over ranks (docs/scaling.md)

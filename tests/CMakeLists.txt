@@ -61,7 +61,7 @@ tapdyn_add_tests(app
   LIBS tapdyn::app)
 tapdyn_add_tests(tools
   SOURCES tools/cli_test.cpp tools/golden_test.cpp tools/hamiltonian_cli_test.cpp tools/bsr_cli_test.cpp
-          tools/flows_cli_test.cpp tools/usersys_cli_test.cpp
+          tools/flows_cli_test.cpp tools/usersys_cli_test.cpp tools/robustness_test.cpp
   LIBS tapdyn::core)
 target_compile_definitions(tapdyn_tools_tests PRIVATE
   TAPDYN_EXE="$<TARGET_FILE:tapdyn>"

@@ -70,7 +70,7 @@ cli::Subcommand add_continue(CLI::App& app) {
             const auto run = app::run_continuation(c);
             app::write_branches(c, run, Provenance{"continue", cli::command_line(), {}, {}}, out);
             out.commit();
-            std::cerr << app::continuation_report(c, run);
+            cli::note(app::continuation_report(c, run));
             if (f->sys.output != "-") cli::inform("continue", "wrote " + f->sys.output);
             if (!f->sys.plot.empty()) {
               app::plot_branches(c, f->sys.output, f->sys.plot, var);

@@ -15,25 +15,6 @@
 #include "tapdyn/core/system.hpp"
 #include "tapdyn/core/version.hpp"
 
-namespace tapdyn::tools {
-
-namespace {
-std::vector<SubcommandEntry>& registry() {
-  static std::vector<SubcommandEntry> r;
-  return r;
-}
-}  // namespace
-
-Registration::Registration(std::string_view name, int order, AddSubcommand add) {
-  auto& r = registry();
-  r.push_back({name, order, add});
-  std::stable_sort(r.begin(), r.end(), [](const SubcommandEntry& a, const SubcommandEntry& b) { return a.order < b.order; });
-}
-
-std::span<const SubcommandEntry> registered_subcommands() { return registry(); }
-
-}  // namespace tapdyn::tools
-
 int main(int argc, char** argv) {
   using tapdyn::tools::SubcommandEntry;
   gsl_set_error_handler_off();  // GSL's default handler aborts; library code checks return codes.
@@ -59,6 +40,7 @@ int main(int argc, char** argv) {
     std::vector<std::string> names;
     std::string known;
     for (const SubcommandEntry& e : entries) {
+      if (e.name.starts_with("__")) continue;  // hidden (tapdyn __flags, for the tests)
       names.emplace_back(e.name);
       known += (known.empty() ? "" : ", ") + std::string(e.name);
     }

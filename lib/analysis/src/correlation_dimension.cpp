@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "tapdyn/analysis/correlation_dimension.hpp"
+#include "tapdyn/core/progress.hpp"
 
 #include <CGAL/Fuzzy_sphere.h>
 #include <CGAL/Kd_tree.h>
@@ -87,7 +88,9 @@ CorrelationDimensionResult correlation_dimension(const std::vector<Eigen::Vector
   Tree tree(pts.begin(), pts.end());
   tree.build();
   std::vector<IndexedPoint> found;
+  Progress progress("pair search (points)", n);
   for (const IndexedPoint& p : pts) {
+    progress.advance();
     found.clear();
     tree.search(std::back_inserter(found), Sphere(p, r1, 0.0));
     for (const IndexedPoint& q : found) {

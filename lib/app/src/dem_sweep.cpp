@@ -12,6 +12,7 @@
 #include "tapdyn/core/system.hpp"
 #include "tapdyn/core/gnuplot.hpp"
 #include "tapdyn/core/number.hpp"
+#include "tapdyn/core/progress.hpp"
 #include "tapdyn/dem/output.hpp"
 #include "tapdyn/dem/run.hpp"
 
@@ -157,6 +158,7 @@ DemSweepSummary run_dem_sweep(const DemSweepConfig& c, Provenance base, AtomicFi
   DemSweepSummary sum;
   if (!c.shard.whole()) out.start_digest();  // merge verifies the rows against the last line
   std::vector<DemColumnResult> results(static_cast<std::size_t>(end - begin));
+  Progress progress("sweep " + c.param.name + " (dem-column)", end - begin);
   detail::ordered_parallel<detail::MapRows>(
       begin, end, nt,
       [&](long long k, detail::Slot& sl) {
@@ -189,6 +191,7 @@ DemSweepSummary run_dem_sweep(const DemSweepConfig& c, Provenance base, AtomicFi
                                                        : "at " + c.param.name + " = " + format_double(v) + ": " + r.message);
         r.taps.clear();
         results[static_cast<std::size_t>(k - begin)] = std::move(r);
+        progress.advance();
       },
       [&](const detail::Slot& sl) {
         out.write(sl.rows);

@@ -2,6 +2,7 @@
 #include "tapdyn/app/flow_sweep.hpp"
 
 #include "ordered_parallel.hpp"
+#include "tapdyn/core/progress.hpp"
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/number.hpp"
 
@@ -67,6 +68,7 @@ FlowSweepSummary run_flow_sweep(const FlowSweepConfig& c, Provenance p, AtomicFi
   std::string body;
   std::vector<std::vector<int>> outcome;
   std::vector<std::vector<std::string>> messages;
+  Progress progress("sweep " + c.param.name, end - begin);
   detail::ordered_parallel<FlowRows>(
       begin, end, detail::nthreads(c.threads),
       [&](long long gk, FlowRows& sl) {
@@ -84,6 +86,7 @@ FlowSweepSummary run_flow_sweep(const FlowSweepConfig& c, Provenance p, AtomicFi
             flows::append_crossing(sl.rows, x);
           }
         }
+        progress.advance();
       },
       [&](const FlowRows& sl) {
         body += sl.rows;

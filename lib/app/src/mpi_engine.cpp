@@ -30,6 +30,7 @@
 
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/number.hpp"
+#include "tapdyn/core/progress.hpp"
 
 namespace tapdyn::app {
 
@@ -475,9 +476,12 @@ void manage(const DistributedRun& run, const distributed::Options& o, const Chun
   long long emitted = 0;
   std::string interrupted;
 
+  // Rank 0's progress: chunks finished on any rank (a resumed run counts only the new ones).
+  Progress progress(run.what + " (" + std::to_string(g_size) + (g_size == 1 ? " rank)" : " ranks)"), n_chunks - resumed);
   auto store = [&](long long i, std::string p) {
     cp.save(i, p);
     ready.emplace(i, std::move(p));
+    progress.advance();
   };
   auto emit_ready = [&] {
     bool ok;

@@ -41,7 +41,8 @@ Tally scan_typed(const ScanConfig& c, const SystemInfo& entry, AtomicFile& out, 
   State x0;
   const std::vector<double>& ic = c.ic.empty() ? entry.default_ic : c.ic;
   for (int i = 0; i < x0.size(); ++i) x0(i) = ic[static_cast<std::size_t>(i)];
-  Progress progress("scan2d", end - begin);
+  // Under the distributed engine, its rank-0 progress (all ranks) shows: a total of 0 leaves it the display.
+  Progress progress("scan2d", use_distributed(c.dist) ? 0 : end - begin);
   const int nt = nthreads(c.threads);
   Tally tally;
   DistributedRun run;

@@ -92,7 +92,9 @@ Tally sweep_typed(const SweepConfig& c, const SystemInfo& entry, AtomicFile& poi
   const long long begin = c.shard.begin(size), end = c.shard.end(size);
   const long long n_local = end - begin;
   auto grid_index = [&](long long k) { return c.descending ? size - 1 - k : k; };
-  Progress progress("sweep " + c.param.name, n_local, show_progress && ::isatty(STDERR_FILENO) == 1);
+  // Under the distributed engine, its rank-0 progress (over all ranks) is the one shown
+  // (a total of 0 leaves the display to it).
+  Progress progress("sweep " + c.param.name, use_distributed(c.dist) ? 0 : n_local, show_progress);
   Tally tally;
   const int nt = nthreads(c.threads);
   if (c.warm_start) {

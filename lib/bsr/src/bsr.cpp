@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "tapdyn/bsr/bsr.hpp"
+#include "tapdyn/core/progress.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -370,9 +371,11 @@ RelaxResult relax_column(const BsrParams& p0, const BsrState& start, const Relax
   std::vector<double> snapshot = s.rho;
   double snapshot_t = 0.0;
   bool snapped = !(o.duration > o.check_interval);
+  Progress progress("bsr time (per mille)", 1000);
   while (s.t < o.duration) {
     advance(s, p, std::min(max_time_step(s, p, o.courant), o.duration - s.t + 1e-300));
     ++r.steps;
+    progress.update(std::llround(1000.0 * std::min(1.0, s.t / o.duration)));
     if (!snapped && s.t >= o.duration - o.check_interval) {
       snapshot = s.rho;
       snapshot_t = s.t;
@@ -461,7 +464,9 @@ RunResult run(const BsrParams& p, const BsrState& s0, const RunOptions& o) {
   long long next_out = 1;
   const double tiny = 1e-12 * std::max(o.output_interval, 1e-300);
   r.status = Status::ok;
+  Progress progress("bsr time (per mille)", 1000);
   while (s.t < t_end - tiny) {
+    progress.update(std::llround(1000.0 * std::min(1.0, (s.t - s0.t) / (t_end - s0.t))));
     if (r.steps >= o.max_steps) {
       r.status = Status::not_converged;
       r.message = "step limit " + std::to_string(o.max_steps) + " reached at t = " + format_double(s.t) + " s";

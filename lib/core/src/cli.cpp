@@ -10,12 +10,23 @@
 
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/gnuplot.hpp"
+#include "tapdyn/core/progress.hpp"
 #include "tapdyn/core/table.hpp"
 
 namespace tapdyn::cli {
 
 namespace {
 std::string g_command_line;
+bool g_progress_flag = false, g_quiet_flag = false;
+/// Messages held back under --quiet (written if the run fails).
+std::string g_held;
+
+/// Under --quiet, the held messages go out before an error line (the run failed).
+void release_held() {
+  if (g_held.empty()) return;
+  std::cerr << g_held;
+  g_held.clear();
+}
 
 /// Largest --threads accepted (oversubscription is allowed: results do not depend on it).
 constexpr long long max_threads = 1024;
@@ -74,8 +85,10 @@ void bind_option(CLI::App& app, std::string_view field, bool& ref, const std::st
 int run_main(CLI::App& app, std::vector<Subcommand>& subs, int argc, char** argv) {
   g_command_line = shell_join(argc, argv);
   const std::string prog = "tapdyn";
+  for (auto& s : subs) add_common_flags(*s.app);
   try {
     app.parse(argc, argv);
+    set_progress_mode(g_quiet_flag ? ProgressMode::never : g_progress_flag ? ProgressMode::always : ProgressMode::automatic);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
@@ -100,26 +113,33 @@ int run_main(CLI::App& app, std::vector<Subcommand>& subs, int argc, char** argv
       // of the run, even when the output was small enough to sit in the stream's buffer.
       std::cout.flush();
       if (std::cout.fail() || std::fflush(stdout) != 0 || std::ferror(stdout)) {
+        release_held();
         std::cerr << name << ": error: cannot write to standard output\n";
         return exit_usage;
       }
+      if (rc != exit_ok) release_held();
       return rc;
     } catch (const std::bad_alloc&) {
+      release_held();
       // Unwinding has removed the temporaries of the run's AtomicFiles.
       std::cerr << name << ": error: out of memory: the run needs more memory than this machine gives it "
                            "(reduce the counts: --record, --points, --crossings, cells, spheres)\n";
       return exit_failure;
     } catch (const std::length_error&) {
+      release_held();
       std::cerr << name << ": error: out of memory: a requested size exceeds what can be allocated "
                            "(reduce the counts: --record, --points, --crossings, cells, spheres)\n";
       return exit_failure;
     } catch (const InvalidArgument& e) {
+      release_held();
       std::cerr << name << ": error: " << e.what() << "\n";
       return exit_usage;
     } catch (const IoError& e) {
+      release_held();
       std::cerr << name << ": error: " << e.what() << "\n";
       return exit_usage;
     } catch (const Error& e) {
+      release_held();
       std::cerr << name << ": error: " << e.what() << "\n";
       return exit_failure;
     }
@@ -207,8 +227,24 @@ void check_outputs(const SystemFlags& f, std::initializer_list<NamedPath> extra_
   }
 }
 
+void note(const std::string& text) {
+  if (g_quiet_flag) g_held += text;
+  else std::cerr << text;
+}
+
 void inform(const std::string& tool, const std::string& message) {
-  std::cerr << "tapdyn " << tool << ": " << message << "\n";
+  note("tapdyn " + tool + ": " + message + "\n");
+}
+
+bool quiet() { return g_quiet_flag; }
+
+void add_common_flags(CLI::App& app) {
+  auto* progress = app.add_flag("--progress", g_progress_flag,
+                                "show progress with an ETA on stderr even when it is not a terminal "
+                                "(a log: one line every few seconds); never changes the outputs");
+  auto* quiet_flag = app.add_flag("--quiet", g_quiet_flag,
+                                  "nothing on stderr unless the run fails (no progress, no 'wrote' lines)");
+  progress->excludes(quiet_flag);
 }
 
 }  // namespace tapdyn::cli

@@ -168,7 +168,7 @@ RunResult run(const ColumnParams& p, const std::vector<double>& y0, const std::v
   // Per-tap section events, observed at every step (sections.hpp).
   std::optional<SectionTracker> sections;
   if (o.record_taps && tap_start(p.floor, 0) >= 0.0) sections.emplace(p, s, o.sections);
-  Progress progress = o.progress ? Progress("dem", n_steps) : Progress("dem", n_steps, false);
+  Progress progress("dem", n_steps, o.progress);
   const auto start = std::chrono::steady_clock::now();
   record();
   long long since_progress = 0;

@@ -10,6 +10,7 @@
 
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/number.hpp"
+#include "tapdyn/core/progress.hpp"
 #include "tapdyn/core/runtime_system.hpp"
 
 namespace tapdyn::flows {
@@ -287,8 +288,10 @@ SectionRun section_of(const F& f, const Eigen::VectorXd& ic, const SectionReques
   double t = r.t0;
   const double t_end = r.t0 + r.time_limit;
   const long long wanted = r.transient + r.crossings;
+  Progress progress("crossings", wanted);
   const auto record = [&](Crossing c) {
     ++run.found;
+    progress.advance();
     if (run.found > r.transient) run.points.push_back(std::move(c));
   };
   try {

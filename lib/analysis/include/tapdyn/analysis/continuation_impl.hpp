@@ -3,6 +3,7 @@
 // Implementation of continue_orbit (included by continuation.hpp).
 #include <Eigen/Eigenvalues>
 #include <deque>
+#include "tapdyn/core/progress.hpp"
 
 namespace tapdyn::analysis {
 
@@ -75,7 +76,9 @@ struct BranchRunner {
     }
     br().points.push_back(prev.bp);
     bool flip_switched = false;
+    Progress progress("branch points", o.max_points);
     while (static_cast<int>(br().points.size()) < o.max_points) {
+      progress.update(static_cast<long long>(br().points.size()));
       Vec un, tn;
       typename C::Probe pr;
       const bool ok = c.point_at(u, t, h, un) && (un - u).norm() <= 2.0 * h && c.tangent(un, t, tn) && c.probe(un, pr);

@@ -10,6 +10,7 @@
 
 #include "tapdyn/analysis/orbit.hpp"
 #include "tapdyn/core/jacobian.hpp"
+#include "tapdyn/core/progress.hpp"
 
 namespace tapdyn::analysis {
 
@@ -76,7 +77,9 @@ LyapunovResult lyapunov_spectrum(const M& map, const state_t<M>& x0, const Lyapu
   double log_det_sum = 0.0;
   Eigen::HouseholderQR<Frame> qr(d, k);
   const long long total = opt.transient + opt.iterations;
+  Progress progress("lyapunov iterations", total);
   for (long long n = 0; n < total; ++n) {
+    progress.advance();
     const jacobian_t<M> j = jacobian(map, x);
     const State y = map(x);
     ++r.iterations;

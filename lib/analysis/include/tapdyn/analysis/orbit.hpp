@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "tapdyn/core/concepts.hpp"
+#include "tapdyn/core/progress.hpp"
 #include "tapdyn/core/status.hpp"
 #include "tapdyn/core/wrap.hpp"
 
@@ -97,7 +98,9 @@ OrbitResult<state_t<M>> orbit(const M& map, const state_t<M>& x0, const OrbitOpt
   }
   const double radius = opt.escape_radius;
   // Transient and record in separate loops: the transient loop does nothing but iterate.
+  Progress progress("iterations", opt.transient + opt.record);
   for (long long n = 0; n < opt.transient; ++n) {
+    progress.advance();
     const State y = map(x);
     if (Status s = check_state(y, radius); s != Status::ok) [[unlikely]] {
       detail::orbit_failed(r, s, n, x);
@@ -108,6 +111,7 @@ OrbitResult<state_t<M>> orbit(const M& map, const state_t<M>& x0, const OrbitOpt
   r.points.reserve(static_cast<std::size_t>(opt.record));
   const long long total = opt.transient + opt.record;
   for (long long n = opt.transient; n < total; ++n) {
+    progress.advance();
     const State y = map(x);
     if (Status s = check_state(y, radius); s != Status::ok) [[unlikely]] {
       detail::orbit_failed(r, s, n, x);

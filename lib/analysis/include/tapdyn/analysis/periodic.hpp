@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "tapdyn/core/jacobian.hpp"
+#include "tapdyn/core/progress.hpp"
 #include "tapdyn/core/status.hpp"
 #include "tapdyn/core/wrap.hpp"
 
@@ -165,7 +166,9 @@ std::vector<PeriodicOrbit<state_t<M>>> periodic_orbits(const M& m, const std::ve
                                                         const PeriodicOptions& o = {}) {
   std::vector<PeriodicOrbit<state_t<M>>> found;
   const state_t<M> per = periods_of(m);
+  Progress progress("seeds", static_cast<long long>(seeds.size()));
   for (const auto& s : seeds) {
+    progress.advance();
     auto r = periodic_orbit(m, s, o);
     if (r.status != Status::ok || r.period != o.period) continue;
     bool dup = false;

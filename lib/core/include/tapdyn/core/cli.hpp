@@ -90,7 +90,19 @@ void add_thread_flag(CLI::App& app, SystemFlags& f);
 void check_outputs(const SystemFlags& f, std::initializer_list<NamedPath> extra_outputs = {},
                    bool plot_reads_output = true, std::initializer_list<NamedPath> inputs = {});
 
-/// One line "tapdyn <tool>: <message>" on stderr.
+/// One line "tapdyn <tool>: <message>" on stderr. Under --quiet it is held back and written
+/// only if the run fails (exit status other than 0), so a successful quiet run is silent.
 void inform(const std::string& tool, const std::string& message);
+/// Free text (a report of several lines, ending in a newline) on stderr, held back like
+/// `inform` under --quiet.
+void note(const std::string& text);
+
+/// The flags every subcommand has, bound once by `run_main` on each subcommand's app:
+/// `--progress` (show progress with an ETA on stderr even when it is not a terminal: one
+/// line every few seconds) and `--quiet` (no progress and no messages on stderr unless the
+/// run fails). Without either, progress shows when stderr is a terminal.
+void add_common_flags(CLI::App& app);
+/// True under --quiet.
+bool quiet();
 
 }  // namespace tapdyn::cli

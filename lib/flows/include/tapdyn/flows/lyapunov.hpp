@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "tapdyn/core/progress.hpp"
 #include "tapdyn/core/status.hpp"
 #include "tapdyn/flows/integrate.hpp"
 
@@ -85,7 +86,9 @@ FlowLyapunovResult flow_lyapunov_spectrum(const F& f, const state_t<F>& x0, cons
   long long in_block = 0;
   Eigen::HouseholderQR<Frame> qr;
   double t = 0.0;
+  Progress progress("lyapunov intervals", n_transient + n_avg);
   for (long long n = 0; n < n_transient + n_avg; ++n) {
+    progress.advance();
     // The guard stops inside the interval when the orbit escapes (a solution blowing up in
     // finite time never reaches the interval's end).
     const auto stop = detail::integrate_dynamic(variational, y, t, t + o.interval, o.integrator, [&](const Augmented& v) {

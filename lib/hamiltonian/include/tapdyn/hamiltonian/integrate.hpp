@@ -9,6 +9,7 @@
 
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/number.hpp"
+#include "tapdyn/core/progress.hpp"
 #include "tapdyn/core/status.hpp"
 #include "tapdyn/hamiltonian/systems.hpp"
 
@@ -62,7 +63,9 @@ IntegrateResult integrate(const System& sys, Stepper& stepper, const Eigen::Vect
     r.invariants.push_back(invariants(sys, z));
   };
   record(0.0);
+  Progress progress("steps", opt.steps);
   for (long long n = 1; n <= opt.steps; ++n) {
+    progress.advance();
     const double t = static_cast<double>(n - 1) * opt.dt;
     const Eigen::VectorXd before = z;
     stepper.do_step(sys, z, t, opt.dt);
