@@ -68,6 +68,7 @@ tapdyn_add_tests(tools
   SOURCES tools/cli_test.cpp tools/golden_test.cpp tools/hamiltonian_cli_test.cpp tools/bsr_cli_test.cpp
           tools/flows_cli_test.cpp tools/usersys_cli_test.cpp tools/output_set_cli_test.cpp tools/fit_cli_test.cpp
           tools/dem_cli_test.cpp tools/harden_cli_test.cpp
+          tools/robustness_test.cpp
   LIBS tapdyn::core)
 target_compile_definitions(tapdyn_tools_tests PRIVATE
   TAPDYN_EXE="$<TARGET_FILE:tapdyn>"

@@ -16,6 +16,7 @@
 #include "tapdyn/core/number.hpp"
 #include "rows.hpp"
 #include "tapdyn/app/dem_run.hpp"
+#include "tapdyn/core/progress.hpp"
 #include "tapdyn/dem/run.hpp"
 
 namespace tapdyn::app {
@@ -162,6 +163,8 @@ DemSweepSummary run_validated_dem_sweep(const DemSweepConfig& c, Provenance base
   DemSweepSummary sum;
   if (!c.shard.whole()) out.start_digest();  // merge verifies the rows against the last line
   std::vector<DemColumnResult> results(static_cast<std::size_t>(end - begin));
+  // Shown here for a plain run; over MPI rank 0's engine shows the chunks (and a worker's runs stay silent).
+  Progress progress("sweep " + c.param.name + " (dem-column)", end - begin, !detail::use_distributed(c.dist));
   const auto compute = [&](long long k, detail::Slot& sl) {
         const double v = c.param.value(k);
         dem::DemCase kc = c.base;
@@ -192,6 +195,7 @@ DemSweepSummary run_validated_dem_sweep(const DemSweepConfig& c, Provenance base
                                                        : "at " + c.param.name + " = " + format_double(v) + ": " + r.message);
         r.taps.clear();
         results[static_cast<std::size_t>(k - begin)] = std::move(r);
+        progress.advance();
   };
   const auto write = [&](const std::string& rows, const detail::Tally& t) {
     out.write(rows);

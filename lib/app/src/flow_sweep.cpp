@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "ordered_parallel.hpp"
+#include "tapdyn/core/progress.hpp"
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/number.hpp"
 
@@ -73,6 +74,7 @@ FlowSweepSummary run_validated_flow_sweep(const FlowSweepConfig& c, Provenance p
   std::string body;
   std::vector<std::vector<int>> outcome;
   std::vector<std::vector<std::string>> messages;
+  Progress progress("sweep " + c.param.name, end - begin);
   detail::ordered_parallel<FlowRows>(
       begin, end, detail::nthreads(c.threads),
       [&](long long gk, FlowRows& sl) {
@@ -90,6 +92,7 @@ FlowSweepSummary run_validated_flow_sweep(const FlowSweepConfig& c, Provenance p
             flows::append_crossing(sl.rows, x);
           }
         }
+        progress.advance();
       },
       [&](const FlowRows& sl) {
         body += sl.rows;

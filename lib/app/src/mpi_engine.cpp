@@ -31,6 +31,7 @@
 
 #include "tapdyn/core/error.hpp"
 #include "tapdyn/core/number.hpp"
+#include "tapdyn/core/progress.hpp"
 
 namespace tapdyn::app {
 
@@ -519,10 +520,13 @@ void manage(const DistributedRun& run, const distributed::Options& o, const Chun
   std::string interrupted;
   std::vector<int> waiting;  // worker ranks that asked for work while the window was full
 
+  // Rank 0's progress: chunks finished on any rank (a resumed run counts only the new ones).
+  Progress progress(run.what + " (" + std::to_string(g_size) + (g_size == 1 ? " rank)" : " ranks)"), n_chunks - resumed);
   auto store = [&](long long i, std::string p) {
     cp.save(i, p);
     ready.emplace(i, std::move(p));
     max_held = std::max(max_held, ready.size());
+    progress.advance();
   };
   auto emit_ready = [&] {
     bool ok;

@@ -10,6 +10,7 @@
 
 #include "checks.hpp"
 #include "tapdyn/core/error.hpp"
+#include "tapdyn/core/progress.hpp"
 #include "tapdyn/core/number.hpp"
 
 namespace tapdyn::bsr {
@@ -66,9 +67,11 @@ RelaxResult relax_column(const BsrParams& p0, const BsrState& start, const Relax
   std::vector<double> snapshot = s.rho;
   double snapshot_t = 0.0;
   bool snapped = !(o.duration > o.check_interval);
+  Progress progress("bsr relaxation time (per mille)", 1000);
   while (s.t < o.duration) {
     advance(s, p, std::min(max_time_step(s, p, o.courant), o.duration - s.t + 1e-300));
     ++r.steps;
+    progress.update(std::llround(1000.0 * std::min(1.0, s.t / o.duration)));
     if (!snapped && s.t >= o.duration - o.check_interval) {
       snapshot = s.rho;
       snapshot_t = s.t;

@@ -10,6 +10,7 @@
 
 #include "checks.hpp"
 #include "tapdyn/core/error.hpp"
+#include "tapdyn/core/progress.hpp"
 #include "tapdyn/core/number.hpp"
 
 namespace tapdyn::bsr {
@@ -79,7 +80,9 @@ RunResult run(const BsrParams& p, const BsrState& s0, const RunOptions& o) {
   long long next_out = 1;
   const double tiny = 1e-12 * std::max(o.output_interval, 1e-300);
   r.status = Status::ok;
+  Progress progress("bsr time (per mille)", 1000);
   while (s.t < t_end - tiny) {
+    progress.update(std::llround(1000.0 * std::min(1.0, (s.t - s0.t) / (t_end - s0.t))));
     if (r.steps >= o.max_steps) {
       r.status = Status::not_converged;
       r.message = "step limit " + std::to_string(o.max_steps) + " reached at t = " + format_double(s.t) + " s";

@@ -13,6 +13,7 @@
 #include "tapdyn/analysis/qr_spectrum.hpp"
 #include "tapdyn/core/number.hpp"
 #include "tapdyn/core/jacobian.hpp"
+#include "tapdyn/core/progress.hpp"
 
 namespace tapdyn::analysis {
 
@@ -69,7 +70,9 @@ LyapunovResult lyapunov_spectrum(const M& map, const state_t<M>& x0, const Lyapu
   State x = x0;
   double log_det_sum = 0.0;
   // The tangent step of a map: one iteration, the frame multiplied by J(x).
+  Progress progress("lyapunov iterations", opt.transient + opt.iterations);
   const auto step = [&](long long n, Frame& q) {
+    progress.advance();
     const jacobian_t<M> j = jacobian(map, x);
     const State y = map(x);
     ++r.iterations;

@@ -11,6 +11,7 @@
 
 #include "tapdyn/analysis/qr_spectrum.hpp"
 #include "tapdyn/core/number.hpp"
+#include "tapdyn/core/progress.hpp"
 #include "tapdyn/core/status.hpp"
 #include "tapdyn/flows/integrate.hpp"
 
@@ -101,7 +102,9 @@ FlowLyapunovResult flow_lyapunov_spectrum(const F& f, const state_t<F>& x0, cons
   double t = 0.0;
   // The tangent step of a flow: one interval of the flow and its variational equations,
   // the frame carried in y after the state.
+  Progress progress("lyapunov intervals", n_transient + n_avg);
   const auto step = [&](long long n, Frame& frame) {
+    progress.advance();
     Eigen::Map<Frame>(y.data() + d) = frame;
     // The guard stops inside the interval when the orbit escapes (a solution blowing up in
     // finite time never reaches the interval's end).
