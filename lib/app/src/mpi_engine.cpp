@@ -511,7 +511,15 @@ void manage(const DistributedRun& run, const distributed::Options& o, const Chun
     }
   });
 
-  std::vector<long long> in_flight(static_cast<std::size_t>(g_size), -1);
+  // Chunks handed to each worker and not yet returned. A worker holds up to `depth` of them: it
+  // computes one while the next waits in its receive queue, so it never idles for the round trip
+  // to rank 0 (measured: 2 ranks on 2 cores lost ~5 % to it with one chunk at a time).
+  constexpr int depth = 2;
+  std::vector<std::vector<long long>> in_flight(static_cast<std::size_t>(g_size));
+  const auto returned = [&](std::size_t r, long long i) {
+    auto& v = in_flight[r];
+    v.erase(std::remove(v.begin(), v.end(), i), v.end());
+  };
   std::vector<char> stopped(static_cast<std::size_t>(g_size), 0);
   std::vector<double> busy(static_cast<std::size_t>(g_size), 0.0);
   // TAPDYN_MPI_TRACE=FILE: one line "chunk rank seconds" per computed chunk (docs/scaling.md's cost distribution).
@@ -560,17 +568,20 @@ void manage(const DistributedRun& run, const distributed::Options& o, const Chun
         const std::string msg = recv_bytes(st);
         PayloadReader rd{msg};
         bool wants_work = true;
-        if (st.MPI_TAG == tag_ready) ++n_ready;
+        if (st.MPI_TAG == tag_ready) {
+          ++n_ready;
+          for (int k = 1; k < depth; ++k) waiting.push_back(r);  // the first of `depth` slots below
+        }
         if (st.MPI_TAG == tag_result) {
           const long long i = rd.get_int();
           const double t = static_cast<double>(rd.get_int()) * 1e-9;
           busy[ur] += t;
           trace.emplace_back(i, r, t);
-          in_flight[ur] = -1;
+          returned(ur, i);
           store(i, msg.substr(rd.at));
         } else if (st.MPI_TAG == tag_fail) {
           const long long i = rd.get_int();
-          in_flight[ur] = -1;
+          returned(ur, i);
           std::lock_guard<std::mutex> lk(mu);
           fail(i, chunk_words(run, i, cs) + " on rank " + std::to_string(r) + ": " + std::string(rd.get_string()));
         } else if (st.MPI_TAG == tag_gone) {
@@ -600,10 +611,11 @@ void manage(const DistributedRun& run, const distributed::Options& o, const Chun
           const std::int64_t a = run.begin + i * cs;
           const std::int64_t v[3] = {i, a, std::min<std::int64_t>(run.end, a + cs)};
           send_ints(v, 3, r, tag_work);
-          in_flight[ur] = i;
+          in_flight[ur].push_back(i);
         } else if (i == -2) {
           still.push_back(r);
-        } else {
+        } else if (!stopped[ur]) {  // (a rank's second slot may find it stopped already)
+          // Queued behind the chunks it still holds (MPI keeps the order of one sender's messages).
           const std::int64_t v = failed ? 1 : 0;
           send_ints(&v, 1, r, tag_stop);
           stopped[ur] = 1;
@@ -626,7 +638,11 @@ void manage(const DistributedRun& run, const distributed::Options& o, const Chun
         store(i, std::move(p));
       }
       emit_ready();
-      if (n_stopped == g_size && local_over && mine.empty()) {
+      // Done when every rank is told to stop and has returned what it held (a worker's result
+      // after its stop is still received: it would block in its send otherwise).
+      const bool all_returned =
+          std::all_of(in_flight.begin(), in_flight.end(), [](const std::vector<long long>& v) { return v.empty(); });
+      if (n_stopped == g_size && all_returned && local_over && mine.empty()) {
         if (failed || emitted == n_chunks) break;
       }
       if (g_signal != 0) {
@@ -636,8 +652,8 @@ void manage(const DistributedRun& run, const distributed::Options& o, const Chun
           if (local_chunk >= 0) lost += "\n  " + chunk_words(run, local_chunk, cs) + " on rank 0";
         }
         for (int r = 1; r < g_size; ++r)
-          if (in_flight[static_cast<std::size_t>(r)] >= 0)
-            lost += "\n  " + chunk_words(run, in_flight[static_cast<std::size_t>(r)], cs) + " on rank " + std::to_string(r);
+          for (const long long i : in_flight[static_cast<std::size_t>(r)])
+            lost += "\n  " + chunk_words(run, i, cs) + " on rank " + std::to_string(r);
         const long long saved = emitted + static_cast<long long>(ready.size());
         interrupted = run.what + " interrupted (" +
                       (g_signal < 0 ? std::string("MPI error") : "signal " + std::to_string(g_signal)) +
