@@ -43,7 +43,8 @@ void list_keys(const char* kind, Config c) {
 }  // namespace
 
 cli::Subcommand add_flags(CLI::App& app) {
-  auto* sub = app.add_subcommand("__flags", "");  // an empty description hides it from --help
+  auto* sub = app.add_subcommand("__flags", "");
+  sub->group("");  // hidden from --help (an empty group)
   return {sub, []() {
             // Every other subcommand's app, built on a scratch parent exactly as for a run.
             CLI::App scratch;

@@ -283,6 +283,8 @@ TEST_CASE("OutputSet: SIGTERM before the commit removes every temporary of the s
   CHECK(WIFSIGNALED(status));
   CHECK(WTERMSIG(status) == SIGTERM);
   check_previous_set_and_remove(d);
+}
+
 TEST_CASE("AtomicFile: a non-finite value in a data row is a numerical failure, and nothing is written", "[unit]") {
   const fs::path dir = fs::temp_directory_path() / ("tapdyn_nonfinite_" + std::to_string(::getpid()));
   fs::create_directories(dir);

@@ -36,7 +36,7 @@ TEST_CASE("case file: a value of the wrong type or range names the file, line, k
       {"dt = \"abc\"", "key 'dt' = \"abc\"; must be a number"},
       {"dt = nan", "key 'dt' = nan; must be finite and non-zero"},
       {"omega0 = \"fast\"", "key 'omega0' = \"fast\"; must be a number"},
-      {"radius = -1", "key 'radius' = -1; must be finite and > 0"},
+      {"radius = -1", "key 'radius' = -1; must be finite, > 0 and <= 1e150"},
       {"trap = -0.5", "key 'trap' = -0.5; must be finite and >= 0"},
       {"space_dimension = 4", "key 'space_dimension' = 4; must be 1, 2 or 3"},
       {"kirchhoff_units = 1", "key 'kirchhoff_units' = 1; must be true or false"},
@@ -45,15 +45,16 @@ TEST_CASE("case file: a value of the wrong type or range names the file, line, k
   };
   for (const auto& c : cases) {
     CAPTURE(c.line);
+    // The bad line is line 4, after kind, system and scheme.
     const std::string path = write_case(d, "bad.toml", c.line);
     CHECK_THROWS_AS(read_case_file(path), tapdyn::InvalidArgument);
-    CHECK_THROWS_WITH(read_case_file(path), Contains("case file '" + path + "' line 3") && Contains(c.says));
+    CHECK_THROWS_WITH(read_case_file(path), Contains("case file '" + path + "' line 4") && Contains(c.says));
   }
   {
     // `system = 3` used to run vortices.
     const std::string path = d.file("system.toml");
     std::ofstream(path) << "kind = \"hamiltonian\"\nsystem = 3\n";
-    CHECK_THROWS_WITH(read_case_file(path), Contains("line 1: key 'system' = 3; must be a string"));
+    CHECK_THROWS_WITH(read_case_file(path), Contains("line 2: key 'system' = 3; must be a string"));
     std::ofstream(path) << "kind = \"hamiltonian\"\nsystem = \"fluid\"\n";
     CHECK_THROWS_WITH(read_case_file(path), Contains("key 'system' = \"fluid\"; must be vortices, magnets or bec"));
   }
@@ -119,7 +120,7 @@ TEST_CASE("a flag gets the checks of its key, named as the flag", "[unit]") {
       {"dt", "--dt = 0; must be finite and non-zero", [](RunConfig& c) { c.integrate.dt = 0.0; }},
       {"steps", "--steps = 0; must be >= 1", [](RunConfig& c) { c.integrate.steps = 0; }},
       {"omega0", "--omega0 = inf; must be finite", [](RunConfig& c) { c.omega0 = HUGE_VAL; }},
-      {"radius", "--radius = -1; must be finite and > 0", [](RunConfig& c) { c.radius = -1.0; }},
+      {"radius", "--radius = -1; must be finite, > 0 and <= 1e150 (R^2 finite)", [](RunConfig& c) { c.radius = -1.0; }},
       {"space_dimension", "--space-dimension = 0; must be 1, 2 or 3", [](RunConfig& c) { c.space_dimension = 0; }},
       {"record_every", "--record-every = 0; must be >= 1", [](RunConfig& c) { c.integrate.record_every = 0; }},
       {"seed", "--seed = -3; must be >= 0", [](RunConfig& c) { c.seed = -3; }},

@@ -103,6 +103,7 @@ echo "ok: with a window of 2 chunks, rank 0 held at most $held unwritten chunks;
 # The DEM column sweep (tapdyn sweep --system dem-column): a 3-sphere column, 7 amplitudes,
 # 6 taps each, one value per chunk; the case file's absolute path keeps the command line equal.
 cat >"$work/tiny.toml" <<'EOF'
+kind = "dem"
 title = "tiny column for the MPI test"
 n_spheres = 3
 diameter = 0.2

@@ -14,8 +14,6 @@
 
 #include "support/catch.hpp"
 
-#include "support/catch.hpp"
-
 namespace tapdyn::testing {
 
 struct RunResult {
@@ -36,12 +34,18 @@ inline std::string read_file(const std::filesystem::path& p) {
   return s.str();
 }
 
-/// Runs `TAPDYN_EXE args` through the shell (args are shell words).
-inline RunResult run_tapdyn(const std::string& args) {
+/// Exit status of a run stopped by `timeout_seconds` (coreutils timeout's code).
+inline constexpr int timed_out = 124;
+
+/// Runs `TAPDYN_EXE args` through the shell (args are shell words); with `timeout_seconds`
+/// the run is sent SIGTERM after that time (status `timed_out`).
+inline RunResult run_tapdyn(const std::string& args, int timeout_seconds = 0) {
   const auto dir = std::filesystem::temp_directory_path();
   const std::string tag = std::to_string(::getpid());
   const auto out = dir / ("tapdyn_cli_out_" + tag), err = dir / ("tapdyn_cli_err_" + tag);
-  const std::string cmd = std::string("'") + TAPDYN_EXE + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
+  const std::string limit = timeout_seconds > 0 ? "timeout -k 5 " + std::to_string(timeout_seconds) + " " : "";
+  const std::string cmd =
+      limit + "'" + TAPDYN_EXE + "' " + args + " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
   const int rc = std::system(cmd.c_str());
   RunResult r;
   r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;

@@ -48,8 +48,8 @@ TEST_CASE("tapdyn compare and tapdyn bsr run a tiny case and write their files",
 TEST_CASE("tapdyn compare and tapdyn bsr: bad input is one line, exit 2, nothing written", "[unit]") {
   TempDir d("bsr_cli_bad");
   const std::vector<BadInput> cases = {
-      {" --cells-per-radius 0", "cells_per_radius = 0"},
-      {" --cells-per-radius -3", "cells_per_radius = -3"},
+      {" --cells-per-radius 0", "--cells-per-radius = 0"},
+      {" --cells-per-radius -3", "--cells-per-radius = -3"},
       {" --courant 2", "courant = 2"},
       {" --courant 0", "courant = 0"},
       {" --set initial_gap=0.01", "initial_gap"},

@@ -11,7 +11,7 @@
 
 #include "support/catch.hpp"
 #include "support/files.hpp"
-#include "tools/run.hpp"
+#include "support/run.hpp"
 
 using tapdyn::testing::run_tapdyn;
 using tapdyn::testing::TempDir;
@@ -43,12 +43,14 @@ TEST_CASE("huge counts are refused before the run by the memory estimate, naming
   for (const char* sub : {"dem", "bsr", "compare"}) {
     expect_refusal(std::string(sub) + " --case " + fig("fig4.toml") + " --set n_spheres=1000000000" + dir, 2,
                    {"n_spheres = 1000000000", "memory"}, d);
+    // 2^63 - 1 (a std::length_error before) is refused as --set's value already: no count
+    // above 2^53 is an exact integer in the case's double-valued --set (core/spec.cpp).
     expect_refusal(std::string(sub) + " --case " + fig("fig4.toml") + " --set n_spheres=9223372036854775807" + dir, 2,
-                   {"n_spheres = 9223372036854775807", "memory"}, d);
+                   {"n_spheres = '9223372036854775807'", "integer"}, d);
   }
 }
 
-TEST_CASE("--max-memory sets the limit of the estimate, with byte suffixes", "[unit]") {
+TEST_CASE("the flag --max-memory sets the limit of the estimate, with byte suffixes", "[unit]") {
   TempDir d("harden_maxmem");
   const std::string out = d.file("x.dat");
   // 1000 Hénon points need ~100 kB (orbit_memory): refused under 1K, run under 1G.

@@ -29,7 +29,7 @@ const std::vector<std::string>& short_runs() {
       "sweep --system rossler --param c=4:5:3 --plane x=0 --direction - --crossings 3 --transient 1",
       "scan2d --system henon --param a=1:1.2:3 --param2 b=0.2:0.3:3 --record 20 --transient 20",
       "lyapunov --system henon --iterations 2000",
-      "lyapunov --system lorenz --time 5 --transient 1 --interval 0.5",
+      "lyapunov --system lorenz --time 10 --transient 1 --interval 0.5",  // 20 intervals: one per block
       "poincare --system lorenz --plane z=27 --direction + --crossings 5",
       "hamiltonian --system vortices --config ngon:3 --dt 1e-2 --steps 100",
       "invariants --system vortices --config ngon:3 --dt 1e-2 --steps 20",
@@ -51,7 +51,7 @@ std::string without_command(const std::string& path) {
 
 }  // namespace
 
-TEST_CASE("--progress: progress lines on stderr, the data file byte for byte the same", "[unit]") {
+TEST_CASE("the flag --progress: progress lines on stderr, the data file byte for byte the same", "[unit]") {
   TempDir d("progress");
   for (const std::string& run : short_runs()) {
     CAPTURE(run);
@@ -63,7 +63,9 @@ TEST_CASE("--progress: progress lines on stderr, the data file byte for byte the
     REQUIRE(shown.status == 0);
     // Log mode (stderr is a file here): a first line "LABEL: 0/N" and a last "LABEL: done N/N in T s".
     CHECK(shown.err.find(": 0/") != std::string::npos);
-    CHECK(shown.err.find(": done ") != std::string::npos);
+    // ... or "LABEL: stopped at K/N in T s" for a run that ends before its bound (a branch that
+    // leaves the parameter interval after 16 of --max-points 30).
+    CHECK((shown.err.find(": done ") != std::string::npos || shown.err.find(": stopped at ") != std::string::npos));
     CHECK(shown.err.find('\r') == std::string::npos);
     CHECK(plain.err.find(": done ") == std::string::npos);  // not a terminal: no progress by default
     CHECK(without_command(a) == without_command(b));
@@ -78,7 +80,7 @@ TEST_CASE("--progress: progress lines on stderr, the data file byte for byte the
   CHECK(po == qo);
 }
 
-TEST_CASE("--quiet: nothing on stderr for a successful run; the messages still come on failure", "[unit]") {
+TEST_CASE("the flag --quiet: nothing on stderr for a successful run; the messages still come on failure", "[unit]") {
   TempDir d("quiet");
   for (const std::string& run : short_runs()) {
     CAPTURE(run);
@@ -121,6 +123,18 @@ void enumerate(std::vector<FlagRow>& flags, std::vector<KeyRow>& keys) {
   }
 }
 
+/// The taps.dat of a one-sphere Fig. 5 column over 1 s (10 taps), written once, for fit's base.
+const std::string& fit_input() {
+  static const std::string path = [] {
+    static TempDir d("fit_input");
+    const std::string dir = d.file("dem");
+    const auto r = run_tapdyn("dem --case " + src + "/data/cases/fig5.toml --set n_spheres=1 --set duration=1 -o '" + dir + "'");
+    REQUIRE(r.status == 0);
+    return "'" + dir + "/taps.dat'";
+  }();
+  return path;
+}
+
 /// A small run per subcommand (several for those with several modes); the value under test is
 /// appended, and a flag the base already gives is taken out of it first. A subcommand with value
 /// flags must have a base here (the enumeration test fails otherwise), so a new subcommand
@@ -131,7 +145,7 @@ const std::map<std::string, std::vector<std::string>>& bases() {
       {"sweep",
        {"--system logistic --param r=3:3.5:2 --record 3 --transient 3",
         "--system rossler --param c=4:5:2 --plane x=0 --crossings 2 --transient 0"}},
-      {"lyapunov", {"--system henon --iterations 100 --transient 10", "--system lorenz --time 1 --transient 0 --interval 0.5"}},
+      {"lyapunov", {"--system henon --iterations 100 --transient 10", "--system lorenz --time 10 --transient 0 --interval 0.5"}},
       {"scan2d", {"--system henon --param a=1:1.2:2 --param2 b=0.2:0.3:2 --record 3 --transient 3"}},
       {"periodic", {"--system logistic --set r=4 --period 2 --seeds 3"}},
       {"continue", {"--system henon --param a=0.2:1 --start 0.3 --ic 0.9,0.27 --max-points 10"}},
@@ -142,6 +156,11 @@ const std::map<std::string, std::vector<std::string>>& bases() {
       {"dem", {"--case " + src + "/data/cases/fig4.toml --set duration=0.01"}},
       {"bsr", {"--case " + src + "/data/cases/fig4.toml --set duration=0.01"}},
       {"compare", {"--case " + src + "/data/cases/fig4.toml --set duration=0.01"}},
+      {"bihamiltonian", {"--system toda --n 3 --samples 2"}},
+      {"fit", {"--model tapped-ball --input " + fit_input()}},
+      {"validate",
+       {"--case " + src + "/data/cases/fig5.toml --set n_spheres=1 --param amplitude=0.1:0.2:2 --taps 4 --transient 1 "
+        "--flip-rounds 0 --divergence-values 0 --fit-values 0 --trial-taps 4 --model-transient 100"}},
   };
   return b;
 }

@@ -331,7 +331,7 @@ void model_chain(const ValidateConfig& c, const DemValidation& d, ModelValidatio
       if (lasts[k].cwiseAbs().maxCoeff() == 0.0) {
         // At rest at every tap start: every nearby state (h >= 0) comes to rest within the period too.
         mv.lambda1.push_back(-std::numeric_limits<double>::infinity());
-        if (mv.lambda_note.empty()) mv.lambda_note = "-inf where the ball is at rest at every tap's start (nearby states come to rest too)";
+        if (mv.lambda_note.empty()) mv.lambda_note = "−∞ (superattracting) where the ball is at rest at every tap's start (nearby states come to rest too)";
         continue;
       }
     }
@@ -625,6 +625,10 @@ FlipRefinement refine_flip(const std::function<std::vector<int>(const std::vecto
 
 void validate(const ValidateConfig& c) {
   if (c.models.empty()) throw InvalidArgument("--model: give at least one model family");
+  // Before the models and the DEM sweep are built from them (their messages name library fields).
+  if (!(c.landing_e > 0 && c.landing_e < 1)) throw InvalidArgument("--landing-e = " + format_double(c.landing_e) + "; must be in (0, 1)");
+  if (!(c.period.tolerance > 0 && std::isfinite(c.period.tolerance)))
+    throw InvalidArgument("--period-tolerance = " + format_double(c.period.tolerance) + "; must be finite and > 0");
   for (const auto& m : c.models) (void)model_for_case(m, c.base, c.landing_e);
   if (c.param.count < 2) throw InvalidArgument("--param " + c.param.name + ": COUNT = " + std::to_string(c.param.count) + "; must be >= 2");
   DemSweepConfig dc;
@@ -650,7 +654,6 @@ void validate(const ValidateConfig& c) {
   if (!(c.divergence_shift != 0 && std::isfinite(c.divergence_shift)))
     throw InvalidArgument("--divergence-shift = " + format_double(c.divergence_shift) + " cm/s; must be finite and != 0");
   if (c.divergence_taps < 7) throw InvalidArgument("--divergence-taps = " + std::to_string(c.divergence_taps) + "; must be >= 7");
-  if (!(c.landing_e > 0 && c.landing_e < 1)) throw InvalidArgument("--landing-e = " + format_double(c.landing_e) + "; must be in (0, 1)");
 }
 
 ValidationResult run_validation(const ValidateConfig& c) {
@@ -737,8 +740,12 @@ ValidationResult run_validation(const ValidateConfig& c) {
 namespace {
 
 std::string fmt(double x) { return std::isnan(x) ? std::string("nan") : format_double(x); }
+/// A value that may not exist (no flip in the range, too few taps for a rate): "none" then, a
+/// documented word (summary.dat's header), never a NaN row (AtomicFile refuses those).
+std::string fmt_optional(double x) { return std::isfinite(x) ? format_double(x) : std::string("none"); }
 std::string fmt_short(double x, const char* f = "%.4g") {
   if (std::isnan(x)) return "–";
+  if (std::isinf(x)) return x < 0 ? "−∞" : "+∞";  // λ1 of a superattracting orbit (the ball at rest at every tap)
   char b[64];
   std::snprintf(b, sizeof b, f, x);
   return b;
@@ -864,7 +871,8 @@ std::vector<std::string> write_validation(const ValidateConfig& c, const Validat
     }
     {
       Provenance q = p;
-      q.note("one row per model: flips in the swept key's units (nan: none in range); rel_error = (model - DEM)/DEM;");
+      q.note("one row per model: flips in the swept key's units; rel_error = (model - DEM)/DEM; 'none': not available (no flip in");
+      q.note("the range, no held-back taps, no finite exponent), in any column but model and predicted_taps;");
       q.note("prediction: RMS one-step error of the rise on held-back taps (cm) and relative to the RMS rise there;");
       q.note("lambda1_mean: mean over the divergence values of the model's lambda1 per tap; dem_divergence_mean: mean DEM twin-run rate");
       q.note("dem flip bracket: [" + fmt(d.flip.lower) + ", " + fmt(d.flip.upper) + "] after " + std::to_string(d.flip.rounds) + " rounds (" +
@@ -875,9 +883,9 @@ std::vector<std::string> write_validation(const ValidateConfig& c, const Validat
       for (std::size_t i = 0; i < r.models.size(); ++i) {
         const auto& m = r.models[i];
         const double mf = m.flip_found ? m.flip : nan;
-        body += std::to_string(i) + " " + fmt(dflip) + " " + fmt(mf) + " " + fmt((mf - dflip) / dflip) + " " + fmt(m.prediction_rms) + " " +
-                fmt(m.prediction_relative) + " " + std::to_string(m.predicted) + " " + fmt(mean_finite(m.lambda1)) + " " +
-                fmt(mean_finite(d.divergence_rate)) + "\n";
+        body += std::to_string(i) + " " + fmt_optional(dflip) + " " + fmt_optional(mf) + " " + fmt_optional((mf - dflip) / dflip) + " " +
+                fmt_optional(m.prediction_rms) + " " + fmt_optional(m.prediction_relative) + " " + std::to_string(m.predicted) + " " +
+                fmt_optional(mean_finite(m.lambda1)) + " " + fmt_optional(mean_finite(d.divergence_rate)) + "\n";
       }
       write_table(stage + "/summary.dat", q,
                   {"model", "dem_flip", "model_flip", "rel_error", "prediction_rms_cm", "prediction_rel", "predicted_taps", "lambda1_mean",

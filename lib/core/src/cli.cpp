@@ -3,6 +3,7 @@
 
 #include "tapdyn/core/runtime_system.hpp"
 
+#include <cctype>
 #include <cstdio>
 #include <iostream>
 #include <new>
@@ -102,7 +103,7 @@ const CLI::Validator& file_name_check() {
 std::string name_flags(const std::string& message, const CLI::App& app) {
   // Library messages name option fields as Type::field (the library knows no flags); the flags
   // are bound here, so this is where the field becomes what the user typed.
-  static const std::regex field(R"(\b[A-Z][A-Za-z0-9]*::([a-z][a-z0-9_]*)\b)");
+  static const std::regex field(R"(\b([A-Z][A-Za-z0-9]*)::([a-z][a-z0-9_]*)\b)");
   // Solvers read by a case file (--case and --set KEY=VALUE) take their other fields from its keys.
   const bool case_keys = app.get_option_no_throw("--case") != nullptr && app.get_option_no_throw("--set") != nullptr;
   std::string out;
@@ -110,9 +111,16 @@ std::string name_flags(const std::string& message, const CLI::App& app) {
   for (std::sregex_iterator it(message.begin(), message.end(), field), end; it != end; ++it) {
     const std::smatch& m = *it;
     out.append(begin, m[0].first);
-    const std::string flag = flag_name(m[1].str());
-    if (app.get_option_no_throw(flag) != nullptr) out += flag;
-    else if (case_keys && m[1].str() != "max_steps") out += "case key '" + m[1].str() + "'";  // set from the case file or --set
+    // A subcommand that binds two option types' fields prefixes one (scan2d: --transient of
+    // OrbitOptions, --lyapunov-transient of LyapunovOptions): the type's prefix is tried first.
+    std::string type = m[1].str();
+    if (type.size() > 7 && type.ends_with("Options")) type.resize(type.size() - 7);
+    std::string prefix;
+    for (char ch : type) prefix += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+    const std::string prefixed = flag_name(prefix + "_" + m[2].str()), flag = flag_name(m[2].str());
+    if (app.get_option_no_throw(prefixed) != nullptr) out += prefixed;
+    else if (app.get_option_no_throw(flag) != nullptr) out += flag;
+    else if (case_keys && m[2].str() != "max_steps") out += "case key '" + m[2].str() + "'";  // set from the case file or --set
     else out += m[0].str();
     begin = m[0].second;
   }

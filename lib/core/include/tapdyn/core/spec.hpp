@@ -3,6 +3,7 @@
 /// Parsing of the command line's small specification languages:
 /// `NAME=VALUE`, `NAME=FROM:TO:COUNT[:log]`, `NAME=FROM:TO`, `X,Y,...` and `K/N`.
 #include <string>
+#include <utility>
 #include <string_view>
 #include <vector>
 
@@ -14,7 +15,9 @@ namespace tapdyn {
 struct Assignment {
   std::string name;
   double value = 0.0;
-  std::string unit;
+  std::string unit;  ///< as written ("cm", "mm"); empty: the parameter's declared unit
+  Assignment() = default;
+  Assignment(std::string n, double v, std::string u = {}) : name(std::move(n)), value(v), unit(std::move(u)) {}
 };
 
 /// Parses "NAME=VALUE[UNIT]" (VALUE a finite number, UNIT one of core/units.hpp's).
