@@ -669,7 +669,10 @@ void manage(const DistributedRun& run, const distributed::Options& o, const Chun
         }
         break;
       }
-      if (idle) std::this_thread::sleep_for(std::chrono::microseconds(200));
+      // Idle: nothing arrived. Workers hold a queued chunk each (depth 2), so answering within a
+      // millisecond costs them nothing, while waking 5000 times a second took CPU from the
+      // compute thread that shares rank 0's core.
+      if (idle) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
   } catch (...) {
     {
