@@ -132,8 +132,12 @@ TEST_CASE("parse_case_range converts explicit units and refuses wrong ones", "[u
   CHECK(r.count == 6);
   const auto plain = app::parse_case_range("amplitude=0.1:0.6:6", "--param");
   CHECK(plain.from == 0.1);
-  CHECK_THROWS_WITH(app::parse_case_range("amplitude=0.1Hz:0.6:6", "--param"), Catch::Contains("not a unit of amplitude"));
-  CHECK_THROWS_WITH(app::parse_case_range("restitution=0.5cm:0.9:3", "--param"), Catch::Contains("dimensionless"));
+  CHECK_THROWS_WITH(app::parse_case_range("amplitude=0.1Hz:0.6:6", "--param"), Catch::Contains("--param amplitude is a length (cm); 'Hz' is a frequency"));
+  CHECK_THROWS_WITH(app::parse_case_range("restitution=0.5cm:0.9:3", "--param"), Catch::Contains("--param restitution is a pure number"));
+  // The space form and the units of core's one table (the same as --set and case keys).
+  CHECK_THAT(app::parse_case_range("amplitude=1.5 mm:6 mm:3", "--param").to, WithinRel(0.6, 1e-15));
+  CHECK_THAT(app::parse_case_range("tap_duration=50ms:0.06:3", "--param").from, WithinRel(0.05, 1e-15));
+  CHECK_THROWS_WITH(app::parse_case_range("amplitude=1parsec:2:3", "--param"), Catch::Contains("unknown unit 'parsec'"));
 }
 
 TEST_CASE("model_for_case: the published conversion, and an unknown model names the nearest", "[unit]") {

@@ -21,6 +21,7 @@
 #include "tapdyn/core/gnuplot.hpp"
 #include "tapdyn/core/number.hpp"
 #include "tapdyn/core/system.hpp"
+#include "tapdyn/core/units.hpp"
 #include "tapdyn/core/wrap.hpp"
 #include "tapdyn/app/dem_run.hpp"
 #include "tapdyn/app/fit.hpp"
@@ -488,18 +489,13 @@ ParamRange parse_case_range(const std::string& text, const std::string& what) {
   const auto eq = text.find('=');
   if (eq == std::string::npos) throw InvalidArgument(what + " '" + text + "': expected KEY=FROM:TO:COUNT");
   const std::string key = text.substr(0, eq);
-  struct Unit {
-    const char* name;
-    double factor;  // to the case's unit
-  };
-  static const std::vector<Unit> length{{"um", 1e-4}, {"mm", 0.1}, {"cm", 1.0}, {"m", 100.0}};
-  static const std::vector<Unit> time{{"ms", 1e-3}, {"s", 1.0}};
-  static const std::vector<Unit> freq{{"Hz", 1.0}};
-  const std::vector<Unit>* units = nullptr;
+  // The key's declared unit, from the case key's documentation (core units: one table for the
+  // case file, --set and this range); a key without one is a pure number.
   std::string case_unit = "1";
-  if (key == "amplitude" || key == "diameter" || key == "initial_gap") units = &length, case_unit = "cm";
-  else if (key == "tap_duration" || key == "tap_start") units = &time, case_unit = "s";
-  else if (key == "frequency") units = &freq, case_unit = "Hz";
+  dem::DemCase probe;
+  dem::visit_fields(probe, [&](std::string_view name, auto&, const char* doc) {
+    if (name == key && !unit_in_text(doc).empty()) case_unit = std::string(unit_in_text(doc));
+  });
   std::vector<std::string> parts;
   std::size_t at = eq + 1;
   while (true) {
@@ -510,22 +506,9 @@ ParamRange parse_case_range(const std::string& text, const std::string& what) {
   }
   for (std::size_t i = 0; i < parts.size() && i < 2; ++i) {
     std::string& v = parts[i];
-    std::size_t end = v.size();
-    while (end > 0 && std::isalpha(static_cast<unsigned char>(v[end - 1]))) --end;
-    if (end == v.size()) continue;
-    const std::string unit = v.substr(end);
-    double factor = 0.0;
-    if (units)
-      for (const auto& u : *units)
-        if (unit == u.name) factor = u.factor;
-    if (factor == 0.0) {
-      std::string allowed;
-      if (units)
-        for (const auto& u : *units) allowed += (allowed.empty() ? "" : ", ") + std::string(u.name);
-      throw InvalidArgument(what + " " + key + ": unit '" + unit + "' in '" + v + "' is not a unit of " + key +
-                            (units ? " (" + case_unit + "; allowed: " + allowed + ")" : " (a dimensionless key: give a plain number)"));
-    }
-    v = format_double(parse_double(v.substr(0, end), what) * factor);
+    const Quantity q = parse_quantity(v, what + " " + key);
+    if (q.unit.empty()) continue;  // a bare number is in the key's unit: kept as written
+    v = format_double(convert_unit(q.value, q.unit, case_unit, what + " " + key));
   }
   std::string rebuilt = key + "=";
   for (std::size_t i = 0; i < parts.size(); ++i) rebuilt += (i ? ":" : "") + parts[i];
