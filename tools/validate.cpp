@@ -70,6 +70,13 @@ cli::Subcommand add_validate(CLI::App& app) {
             app::ValidateConfig& cfg = f->config;
             cfg.base = dem::load_case(f->case_file);
             for (const auto& s : f->sets) dem::apply_setting(cfg.base, s);
+            // The case's title describes the file; say what --set changed (a 1-sphere run of the
+            // 20-sphere Fig. 5 case must not be titled "20 spheres" alone in the picture and report).
+            if (!f->sets.empty()) {
+              std::string changed;
+              for (const auto& s : f->sets) changed += (changed.empty() ? "" : ", ") + s;
+              cfg.base.title += " [--set " + changed + "]";
+            }
             cfg.param = app::parse_case_range(f->param, "--param");
             cfg.models.clear();
             std::size_t at = 0;
@@ -89,9 +96,9 @@ cli::Subcommand add_validate(CLI::App& app) {
             for (const auto& file : files) cli::inform("validate", "wrote " + file);
             cli::inform("validate", std::to_string(r.dem.dem_runs) + " DEM runs, " + std::to_string(r.dem.particle_steps) +
                                         " particle-steps, wall " + std::to_string(r.wall_seconds) + " s");
-            bool failed = false;
-            for (const auto& run : r.dem.runs) failed = failed || run.status != Status::ok;
-            return failed ? cli::exit_failure : cli::exit_ok;
+            const auto failed = app::failed_run_lines(cfg, r);
+            for (const auto& line : failed) std::cerr << "tapdyn validate: DEM run failed at " << line << '\n';
+            return failed.empty() ? cli::exit_ok : cli::exit_failure;
           }};
 }
 

@@ -55,6 +55,32 @@ TEST_CASE("first_flip_bracket on sequences built by hand", "[unit]") {
   CHECK(b.upper == 4);
   CHECK_FALSE(app::first_flip_bracket(v, {2, 2, 1, 1, 0, 0}).found);  // period 2 before any period 1
   CHECK_FALSE(app::first_flip_bracket(v, {1, 1, 1, 1, 1, 1}).found);
+  // A failed run (-1) is no side of the bracket: the upper end is the next run that did not fail.
+  b = app::first_flip_bracket(v, {1, 1, -1, -1, 2, 2});
+  REQUIRE(b.found);
+  CHECK(b.lower == 2);
+  CHECK(b.upper == 5);
+  CHECK_FALSE(app::first_flip_bracket(v, {1, -1, -1, -1, -1, -1}).found);
+}
+
+TEST_CASE("refine_flip skips runs that failed", "[unit]") {
+  // True loss of period 1 at x = 0.5; runs in (0.3, 0.34) fail. A failed run counted as "not period 1"
+  // would move the upper end below the flip (round 2 evaluates 0.3125).
+  const auto periods = [](const std::vector<double>& xs) {
+    std::vector<int> out;
+    for (double x : xs) out.push_back(x > 0.3 && x < 0.34 ? -1 : (x < 0.5 ? 1 : 2));
+    return out;
+  };
+  const auto f = app::refine_flip(periods, 0.0, 1.0, 1e-3, 3, 40);
+  CHECK(f.lower <= 0.5);
+  CHECK(f.upper >= 0.5);
+  CHECK(f.upper - f.lower <= 1e-3 * f.upper);
+  // Every interior value failing stops the refinement after that round (no run is repeated).
+  const auto all_fail = [](const std::vector<double>& xs) { return std::vector<int>(xs.size(), -1); };
+  const auto g = app::refine_flip(all_fail, 0.0, 1.0, 1e-3, 3, 40);
+  CHECK(g.rounds == 1);
+  CHECK(g.lower == 0.0);
+  CHECK(g.upper == 1.0);
 }
 
 TEST_CASE("refine_flip locates the com-map's flip at gamma = 2 (1 + rho) from a coarse bracket", "[physics]") {

@@ -571,9 +571,11 @@ FlipBracket first_flip_bracket(const std::vector<double>& values, const std::vec
   for (std::size_t k = 0; k < periods.size(); ++k) {
     if (periods[k] == 1) last1 = static_cast<long long>(k);
     if (periods[k] == 2 && last1 >= 0) {
+      std::size_t up = static_cast<std::size_t>(last1 + 1);
+      while (periods[up] < 0) ++up;  // a failed run is no side of the bracket (k itself is a 2)
       b.found = true;
       b.lower = values[static_cast<std::size_t>(last1)];
-      b.upper = values[static_cast<std::size_t>(last1 + 1)];
+      b.upper = values[up];
       return b;
     }
   }
@@ -590,9 +592,12 @@ FlipRefinement refine_flip(const std::function<std::vector<int>(const std::vecto
     const std::vector<int> ps = periods(xs);
     f.evaluations += points;
     ++f.rounds;
+    // Every interior run failed: the same values would fail again (the DEM is deterministic).
+    if (std::all_of(ps.begin(), ps.end(), [](int q) { return q < 0; })) break;
     // Keep [last period-1 value, next value]: the loss of period 1 lies there.
     double lo = f.lower, hi = f.upper;
     for (std::size_t i = 0; i < xs.size(); ++i) {
+      if (ps[i] < 0) continue;  // a failed run tells nothing about the period
       if (ps[i] == 1) {
         lo = xs[i];
       } else {
@@ -648,14 +653,14 @@ ValidationResult run_validation(const ValidateConfig& c) {
   d.runs = dem_batch(c, d.values, c.taps, 0.0);
   tally(d, d.runs);
   std::vector<int> periods;
-  for (const auto& r : d.runs) periods.push_back(r.status == Status::ok ? r.period : 0);
+  for (const auto& r : d.runs) periods.push_back(r.status == Status::ok ? r.period : -1);
   d.bracket = first_flip_bracket(d.values, periods);
   if (d.bracket.found) {
     const auto dem_periods = [&](const std::vector<double>& vs) {
       const auto rs = dem_batch(c, vs, c.taps, 0.0);
       tally(d, rs);
       std::vector<int> ps;
-      for (const auto& r : rs) ps.push_back(r.status == Status::ok ? r.period : 0);
+      for (const auto& r : rs) ps.push_back(r.status == Status::ok ? r.period : -1);
       return ps;
     };
     d.flip = refine_flip(dem_periods, d.bracket.lower, d.bracket.upper, c.flip_tolerance, c.flip_points, c.flip_rounds);
@@ -746,6 +751,19 @@ double mean_finite(const std::vector<double>& v) {
 }
 
 }  // namespace
+
+std::vector<std::string> failed_run_lines(const ValidateConfig& c, const ValidationResult& r) {
+  std::vector<std::string> lines;
+  for (std::size_t k = 0; k < r.dem.runs.size(); ++k)
+    if (r.dem.runs[k].status != Status::ok)
+      lines.push_back(c.param.name + " = " + format_double(r.dem.values[k]) + ": " + std::string(to_string(r.dem.runs[k].status)) +
+                      (r.dem.runs[k].message.empty() ? "" : ": " + r.dem.runs[k].message) +
+                      (r.dem.runs[k].status == Status::overlap_exceeded && c.trial_taps > 0
+                           ? " (the time step was chosen on a trial of tap_start + " + std::to_string(c.trial_taps) +
+                                 " taps; a later, harder impact overran it: --trial-taps 0 chooses it on the whole run)"
+                           : ""));
+  return lines;
+}
 
 std::string validation_table(const ValidateConfig& c, const ValidationResult& r) {
   const auto& d = r.dem;
@@ -881,6 +899,11 @@ std::vector<std::string> write_validation(const ValidateConfig& c, const Validat
       s += "```\n" + p.render() + "```\n\n";
       s += "DEM: " + std::to_string(d.dem_runs) + " runs, " + format_double(static_cast<double>(d.particle_steps)) + " particle-steps, " +
            fmt_short(d.compute_seconds, "%.1f") + " s of run time (sum over runs), wall " + fmt_short(r.wall_seconds, "%.1f") + " s.\n\n";
+      if (const auto failed = failed_run_lines(c, r); !failed.empty()) {
+        s += "**DEM runs that failed** (their rows carry the status; left out of periods, flips, errors and fits):\n\n";
+        for (const auto& line : failed) s += "- " + line + "\n";
+        s += "\n";
+      }
       if (d.flip_found)
         s += "DEM first flip (loss of period 1 before period 2): " + c.param.name + " = " + fmt_short(d.flip.estimate(), "%.5g") + " (bracket [" +
              fmt_short(d.flip.lower, "%.6g") + ", " + fmt_short(d.flip.upper, "%.6g") + "] after " + std::to_string(d.flip.evaluations) + " extra runs).\n\n";

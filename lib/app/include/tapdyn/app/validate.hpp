@@ -44,8 +44,9 @@ double model_rise(const maps::AnyMap& model, const dem::DemCase& c, const Eigen:
 
 /// A flip (period 1 -> period 2) bracket on a grid: `found` if some value with period 2 follows a
 /// value with period 1; lower = the last period-1 value before the first such period-2 value,
-/// upper = the next grid value (whatever its period: near a flip the transient outlasts the run, so
-/// the values just past it often have no detected period).
+/// upper = the next grid value whose run did not fail (whatever its period: near a flip the transient
+/// outlasts the run, so the values just past it often have no detected period). A period of -1 marks a
+/// failed run (e.g. overlap_exceeded): it is neither side of a flip.
 struct FlipBracket {
   bool found = false;
   double lower = 0.0, upper = 0.0;
@@ -55,7 +56,8 @@ FlipBracket first_flip_bracket(const std::vector<double>& values, const std::vec
 /// Refines a bracket [lower, upper] of the loss of period 1 (period(lower) == 1, period(upper) != 1):
 /// each round evaluates `points` equally spaced interior values (in one call of `periods`, so the
 /// caller can run them in parallel) and keeps the sub-interval between the last period-1 value and
-/// the next one, until (upper − lower) <= rel_tol · upper or `max_rounds` rounds. Independent of
+/// the next one (a value whose run failed, period -1, is skipped), until (upper − lower) <= rel_tol ·
+/// upper or `max_rounds` rounds. Independent of
 /// how many threads `periods` uses. Returns the final bracket; `evaluations` counts the values run.
 struct FlipRefinement {
   double lower = 0.0, upper = 0.0;
@@ -149,6 +151,11 @@ ValidationResult run_validation(const ValidateConfig& c);
 /// so the set appears together. Returns the paths written.
 std::vector<std::string> write_validation(const ValidateConfig& c, const ValidationResult& r, const Provenance& p,
                                           const std::string& dir, bool plot);
+
+/// One line per grid value whose DEM run failed ("amplitude = 0.52: overlap_exceeded: ..."), for
+/// stderr and report.md: those values' rows carry the status and are left out of periods, flips,
+/// errors and fits.
+std::vector<std::string> failed_run_lines(const ValidateConfig& c, const ValidationResult& r);
 
 /// The table of the report (markdown), one row per model family.
 std::string validation_table(const ValidateConfig& c, const ValidationResult& r);
