@@ -34,6 +34,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const auto& e : tapdyn::tools::registered_subcommands()) subs.push_back(e.add(app));
   for (auto& s : subs) tapdyn::cli::add_common_flags(*s.app);
   try {
+    tapdyn::cli::check_arguments(static_cast<int>(argv.size()), argv.data());  // as run_main does
     app.parse(static_cast<int>(argv.size()), argv.data());
   } catch (const CLI::Error&) {
   } catch (const tapdyn::Error&) {

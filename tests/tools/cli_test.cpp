@@ -54,6 +54,9 @@ TEST_CASE("bad input: one line on stderr, exit 2, no output file", "[unit]") {
       {"lyapunov --system henon --exponents 3", "exponents = 3"},
       {"scan2d --system henon --param a=0:1:3 --param2 b=0:1:0", "COUNT = 0"},
       {"orbit --system logistic --set r=5", "r = 5"},
+      // fuzz_flags found CLI11 2.1.2 looping forever on an empty word followed by an option.
+      {"orbit --system logistic '' --record 5", "argument 4 is empty (after 'logistic')"},
+      {"sweep '' --crossings 3", "argument 2 is empty (after 'sweep')"},
   }, out);
   for (const auto& e : fs::directory_iterator(d.path)) FAIL("stray file " << e.path());
 }

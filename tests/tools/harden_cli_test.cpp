@@ -134,9 +134,9 @@ TEST_CASE("messages name the flag or key the user typed, not a struct field", "[
   const std::string dir = " -o '" + d.file("run") + "'";
   expect_refusal("orbit --system henon --record 0" + out, 2, {"--record = 0"}, d);
   expect_refusal("bsr --case " + fig("fig4.toml") + " --cells-per-radius 0" + dir, 2, {"--cells-per-radius"}, d);
-  expect_refusal("sweep --system logistic --param r=2:3:2 --orbits ''" + out, 2, {"--orbits", "empty file name"}, d);
+  expect_refusal("sweep --system logistic --param r=2:3:2 --orbits ''" + out, 2, {"(after '--orbits')", "is empty"}, d);
   expect_refusal("scan2d --system henon --param a=1:1.2:2 --param2 b=0.2:0.3:2 --status ''" + out, 2,
-                 {"--status", "empty file name"}, d);
+                 {"(after '--status')", "is empty"}, d);
   for (const auto& r : {run_tapdyn("orbit --system henon --record 0" + out),
                         run_tapdyn("bsr --case " + fig("fig4.toml") + " --m0 1e-300" + dir),
                         run_tapdyn("dem --case " + fig("fig4.toml") + " --set density=1e308" + dir)}) {

@@ -514,9 +514,9 @@ void manage(const DistributedRun& run, const distributed::Options& o, const Chun
   // Chunks handed to each worker and not yet returned. A worker holds up to `depth` of them: it
   // computes one while the next waits in its receive queue, so it never idles for the round trip
   // to rank 0 (measured: 2 ranks on 2 cores lost ~5 % to it with one chunk at a time).
-  constexpr int depth = 2;
+  [[maybe_unused]] constexpr int depth = 2;  // (used only with MPI)
   std::vector<std::vector<long long>> in_flight(static_cast<std::size_t>(g_size));
-  const auto returned = [&](std::size_t r, long long i) {
+  [[maybe_unused]] const auto returned = [&](std::size_t r, long long i) {
     auto& v = in_flight[r];
     v.erase(std::remove(v.begin(), v.end(), i), v.end());
   };

@@ -128,11 +128,20 @@ std::string name_flags(const std::string& message, const CLI::App& app) {
   return out;
 }
 
+void check_arguments(int argc, const char* const* argv) {
+  for (int i = 1; i < argc; ++i)
+    if (argv[i] == nullptr || argv[i][0] == '\0')
+      throw InvalidArgument("argument " + std::to_string(i) + " is empty" +
+                            (i > 1 ? std::string(" (after '") + argv[i - 1] + "')" : std::string()) +
+                            "; no subcommand, flag or value of tapdyn is empty (quote a value, do not pass '')");
+}
+
 int run_main(CLI::App& app, std::vector<Subcommand>& subs, int argc, char** argv) {
   g_command_line = shell_join(argc, argv);
   const std::string prog = "tapdyn";
   for (auto& s : subs) add_common_flags(*s.app);
   try {
+    check_arguments(argc, argv);
     app.parse(argc, argv);
     set_progress_mode(g_quiet_flag ? ProgressMode::never : g_progress_flag ? ProgressMode::always : ProgressMode::automatic);
   } catch (const CLI::CallForHelp& e) {

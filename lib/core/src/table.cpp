@@ -184,11 +184,16 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   tmp_ = path_ + ".tmp." + std::to_string(::getpid());
   constexpr std::size_t buffer_size = std::size_t{1} << 20;
   buffer_ = std::make_unique_for_overwrite<char[]>(buffer_size);  // before fopen: nothing to leak if it throws
+  // Registered before the file exists: a signal between fopen and the registration would leave
+  // the temporary behind (seen once in the SIGINT test, which kills the run as soon as the file
+  // appears); unlinking a name not yet created is harmless.
+  register_temporary(tmp_.c_str());
   file_ = std::fopen(tmp_.c_str(), "wb");
   if (!file_) {
-    throw IoError("cannot write output file '" + path_ + "': " + std::strerror(errno));
+    const int err = errno;
+    unregister_temporary(tmp_.c_str());
+    throw IoError("cannot write output file '" + path_ + "': " + std::strerror(err));
   }
-  register_temporary(tmp_.c_str());
   // A 1 MiB buffer: with stdio's default 4 KiB a 13 MB sweep file took 3249 write(2) calls
   // (the hand-written baseline 27), a serial cost inside the sweep's writer. glibc ignores
   // the size unless the buffer is given.
@@ -618,13 +623,14 @@ void OutputSet::write(const std::string& name, std::string_view bytes) {
     f->tmp = f->path + ".tmp." + std::to_string(::getpid());
     constexpr std::size_t buffer_size = std::size_t{1} << 20;
     f->buffer = std::make_unique_for_overwrite<char[]>(buffer_size);
+    register_temporary(f->tmp.c_str());  // before the file exists (see AtomicFile)
     f->file = std::fopen(f->tmp.c_str(), "wb");
     if (!f->file) {
       const std::string reason = std::strerror(errno);
+      unregister_temporary(f->tmp.c_str());
       discard();
       throw IoError("cannot write output file '" + f->path + "': " + reason);
     }
-    register_temporary(f->tmp.c_str());
     std::setvbuf(f->file, f->buffer.get(), _IOFBF, buffer_size);
     files_.push_back(std::move(f));
     it = files_.end() - 1;

@@ -68,9 +68,9 @@ FlipRefinement refine_flip(const std::function<std::vector<int>(const std::vecto
                            double upper, double rel_tol, int points, int max_rounds);
 
 /// Parses "KEY=FROM:TO:COUNT" for a DEM case key. FROM and TO are in the case's units (cm, s, Hz, ...)
-/// or carry an explicit unit that is converted: lengths (amplitude, diameter, initial_gap) m, cm, mm,
-/// um; times (tap_duration, tap_start) s, ms; frequency Hz. A unit that is not a unit of the key
-/// ("amplitude=2Hz:...") or a unit on a dimensionless key throws InvalidArgument naming both.
+/// or carry an explicit unit ("1mm", "1.5 mm", "50ms") converted to the key's documented unit by
+/// core's units table (core/units.hpp, the same as --set and case keys). An unknown unit, a unit of
+/// another dimension ("amplitude=2Hz:...") or a unit on a pure-number key throws InvalidArgument.
 ParamRange parse_case_range(const std::string& text, const std::string& what);
 
 struct ValidateConfig {

@@ -47,6 +47,12 @@ struct Subcommand {
   std::function<int()> run;
 };
 
+/// Refuses an empty argument (InvalidArgument naming its position and the word before it): no
+/// subcommand, flag or value of tapdyn is empty, and CLI11 2.1 (Debian 12) loops forever on an
+/// empty word followed by an option (found by fuzz_flags: `tapdyn orbit '' --record 5`). Called
+/// by run_main before CLI11 sees argv, and by the fuzz target the same way.
+void check_arguments(int argc, const char* const* argv);
+
 /// Runs the app: parses argv, runs the selected subcommand, and maps every error to one
 /// line on stderr and an exit code (parse errors and InvalidArgument/IoError: 2;
 /// --help: 0). `argv_text` is the shell-quoted command line kept for provenance.
