@@ -46,9 +46,15 @@ pair() {  # two plain processes, one half of the grid each, on cores 0 and 1 at 
   mkdir -p "$work/pair"; : >"$work/pair.err"
   local t0 t1 a1=${args/-o out.dat/-o s1.dat --shard 1\/2} a2=${args/-o out.dat/-o s2.dat --shard 2\/2}
   t0=$EPOCHREALTIME
-  (cd "$work/pair" && { taskset -c 0 "$exe" $a1 2>/dev/null & taskset -c 1 "$exe" $a2 2>/dev/null; wait; })
+  (cd "$work/pair" && { taskset -c 0 "$exe" $a1 2>>"$work/pair.err" & p=$!
+    taskset -c 1 "$exe" $a2 2>>"$work/pair.err" && wait "$p"; }) ||
+    { echo "bench-mpi: a shard of the pair failed:" >&2; cat "$work/pair.err" >&2; exit 1; }
   t1=$EPOCHREALTIME
   times[pair]+="$(echo "$t1 - $t0" | bc) "
+  # The two shards together are the plain run's rows (the header differs by the command line).
+  "$exe" merge "$work/pair/s1.dat" "$work/pair/s2.dat" -o "$work/pair/merged.dat" 2>>"$work/pair.err"
+  cmp -s <(grep -v '^#' "$work/plain/out.dat") <(grep -v '^#' "$work/pair/merged.dat") ||
+    { echo "bench-mpi: the pair's merged shards differ from the plain run" >&2; exit 1; }
 }
 for ((i = 0; i < repeat; ++i)); do
   one plain "$exe"

@@ -623,6 +623,7 @@ void OutputSet::write(const std::string& name, std::string_view bytes) {
     f->tmp = f->path + ".tmp." + std::to_string(::getpid());
     constexpr std::size_t buffer_size = std::size_t{1} << 20;
     f->buffer = std::make_unique_for_overwrite<char[]>(buffer_size);
+    files_.reserve(files_.size() + 1);   // the push_back below cannot throw once the file exists
     register_temporary(f->tmp.c_str());  // before the file exists (see AtomicFile)
     f->file = std::fopen(f->tmp.c_str(), "wb");
     if (!f->file) {
