@@ -27,5 +27,6 @@ if(TAPDYN_BUILD_TESTS)
   add_test(NAME fuzz.slow.flags
     COMMAND fuzz_flags -max_total_time=${_seconds} -timeout=10 -rss_limit_mb=4096
             ${CMAKE_CURRENT_BINARY_DIR}/corpus_flags ${CMAKE_CURRENT_SOURCE_DIR}/flags_seeds)
-  set_tests_properties(fuzz.slow.case fuzz.slow.flags PROPERTIES LABELS slow TIMEOUT 300)
+  set_tests_properties(fuzz.slow.case fuzz.slow.flags PROPERTIES LABELS slow TIMEOUT 300
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 endif()
