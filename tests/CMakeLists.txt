@@ -105,7 +105,8 @@ add_test(NAME package.consumer
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package -DGENERATOR=${CMAKE_GENERATOR}
     -DCXX_COMPILER=${CMAKE_CXX_COMPILER} -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
-    -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
+    -DVERSION=${PROJECT_VERSION} "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run_consumer.cmake)
 set_tests_properties(package.consumer PROPERTIES LABELS package TIMEOUT 240)
 
 # MPI runs (mpirun -np 1..4 oversubscribed, kill and --resume): prints "SKIPPED:" without mpirun.

@@ -12,7 +12,7 @@ namespace tapdyn::tools {
 cli::Subcommand add_compare(CLI::App& app) {
   struct Flags : BsrCaseFlags {
     bool plot = false;
-    app::FitOptions fit;
+    app::M0FitOptions fit;
   };
   auto f = std::make_shared<Flags>();
   auto* sub = app.add_subcommand("compare", "DEM against the BSR continuum model on one case: S(t) (eq. 10), KE, m0 fit");

@@ -57,7 +57,7 @@ std::vector<std::vector<double>> read_rows(const std::filesystem::path& p) {
 
 TEST_CASE("compare: S(t) equals an independent recomputation from the two written trajectory files", "[physics]") {
   const auto c = tiny_case();
-  const Comparison r = compare(c, tiny_options(), FitOptions{});
+  const Comparison r = compare(c, tiny_options(), M0FitOptions{});
   REQUIRE(r.bsr.status == tapdyn::Status::ok);
   const auto dir = std::filesystem::temp_directory_path() / ("tapdyn_compare_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
@@ -99,7 +99,7 @@ TEST_CASE("compare: the fitted m0 is a real minimum of the misfit", "[physics]")
   auto c = tiny_case();
   c.floor = "fixed";
   c.duration = 0.1;
-  FitOptions f;
+  M0FitOptions f;
   f.enabled = true;
   f.low = 0.3;
   f.high = 3.0;
@@ -126,8 +126,8 @@ TEST_CASE("compare: the fitted m0 is a real minimum of the misfit", "[physics]")
 TEST_CASE("compare refuses a case the BSR model does not support and a bad fit bracket", "[unit]") {
   auto c = tiny_case();
   c.initial_gap = 0.01;
-  CHECK_THROWS_WITH(compare(c, tiny_options(), FitOptions{}), Contains("initial_gap"));
-  FitOptions f;
+  CHECK_THROWS_WITH(compare(c, tiny_options(), M0FitOptions{}), Contains("initial_gap"));
+  M0FitOptions f;
   f.enabled = true;
   f.low = 2.0;
   CHECK_THROWS_WITH(compare(tiny_case(), tiny_options(), f), Contains("fit bracket"));

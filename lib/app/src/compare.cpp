@@ -109,7 +109,7 @@ double misfit_at(const dem::DemCase& c, const BsrCaseOptions& o, const dem::RunR
   return std::sqrt((ss + 100.0 * missing) / static_cast<double>(t.size() * N));
 }
 
-Comparison compare(const dem::DemCase& c, const BsrCaseOptions& o_in, const FitOptions& fit) {
+Comparison compare(const dem::DemCase& c, const BsrCaseOptions& o_in, const M0FitOptions& fit) {
   if (fit.enabled && !(fit.low > 0.0 && fit.low < 1.0 && fit.high > 1.0 && std::isfinite(fit.high)))
     throw InvalidArgument("fit bracket [" + format_double(fit.low) + ", " + format_double(fit.high) +
                           "] x m0; must satisfy 0 < low < 1 < high");
@@ -127,7 +127,7 @@ Comparison compare(const dem::DemCase& c, const BsrCaseOptions& o_in, const FitO
   dem_table(out.dem, c.n_spheres, t, y);
   BsrCaseOptions chosen = o;
   if (fit.enabled) {
-    FitResult& f = out.fit;
+    M0FitResult& f = out.fit;
     f.m0_start = out.setup.params.m0;
     auto eval = [&](double x) {
       const double m0 = f.m0_start * std::exp(x);

@@ -13,8 +13,10 @@
 
 namespace tapdyn::app {
 
-/// The fit of m0.
-struct FitOptions {
+/// The fit of m0 (named apart from fit.hpp's FitOptions/FitResult: two classes of one name in
+/// tapdyn::app broke the one-definition rule, and the linker merged their copy assignments; found
+/// by the ASan+UBSan suite as a misaligned std::string in FitOptions::operator=).
+struct M0FitOptions {
   bool enabled = false;
   double low = 0.25;          ///< bracket [low, high] × m0_start
   double high = 4.0;
@@ -22,7 +24,7 @@ struct FitOptions {
   long long max_iterations = 40;
   double tolerance = 1e-3;    ///< absolute tolerance on ln m0 (gsl_min_test_interval)
 };
-struct FitResult {
+struct M0FitResult {
   Status status = Status::not_run;  ///< ok: converged inside the bracket; not_converged otherwise
   std::string message;
   double m0_start = 0.0, m0 = 0.0, misfit = 0.0;
@@ -44,7 +46,7 @@ struct Comparison {
   double misfit = 0.0;             ///< √(mean over times and spheres of (ỹ − ŷ)²) / d
   double ke_max_difference = 0.0;  ///< max_t |KE_dem/KE_max,dem − KE_bsr/KE_max,bsr|
   double ke_rms_difference = 0.0;  ///< its RMS over the output times
-  FitResult fit;
+  M0FitResult fit;
 };
 
 /// S(t) of eq. (10) and the misfit of two trajectory tables (rows of N heights at the same times):
@@ -61,7 +63,7 @@ double misfit_at(const dem::DemCase& c, const BsrCaseOptions& o, const dem::RunR
 /// for the tallest hydrostatic column of the bracket; an m0 whose column does not relax counts as a
 /// misfit of 10 d. If the DEM run fails numerically (Comparison::dem.status != ok) nothing else is
 /// computed. Throws InvalidArgument for bad settings or a case the BSR does not support.
-Comparison compare(const dem::DemCase& c, const BsrCaseOptions& o, const FitOptions& fit);
+Comparison compare(const dem::DemCase& c, const BsrCaseOptions& o, const M0FitOptions& fit);
 
 /// Every file `tapdyn compare` can write into its directory, data and pictures (the OutputSet family).
 const std::vector<std::string>& comparison_files();
@@ -76,7 +78,7 @@ std::string comparison_summary(const Comparison& r);
 struct CompareOptions {
   CaseSource source;
   BsrCaseOptions options;
-  FitOptions fit;
+  M0FitOptions fit;
   std::string dir;            ///< output directory, created after the DEM run worked
   bool plot = false;          ///< also draw the pictures (gnuplot checked before the runs)
   std::string command_line;   ///< for the provenance
