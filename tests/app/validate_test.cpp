@@ -152,6 +152,8 @@ TEST_CASE("continue: a physical parameter cannot be mixed with the map's own", "
 }
 
 TEST_CASE("parse_case_range converts explicit units and refuses wrong ones", "[unit]") {
+  // Tolerance 1e-15: a conversion is one multiplication by a ratio of powers of ten (6 mm x 0.1 =
+  // 0.6000000000000001, 1.9e-16 relative), i.e. within a few ulp of the decimal value.
   const auto r = app::parse_case_range("amplitude=1mm:0.006m:6", "--param");
   CHECK_THAT(r.from, WithinRel(0.1, 1e-15));
   CHECK_THAT(r.to, WithinRel(0.6, 1e-15));
